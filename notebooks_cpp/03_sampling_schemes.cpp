@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
     doc("hero8:16", "all", 9.85);
     doc("fourier", "all", 0.873);
     doc("fourier-table", "all", 4.1e-5);
-    doc("lut", "all", 0.00247);
+    doc("lut", "all", 0.000154);
     doc("adaptive:1", "all", 0.373);
     nb.expect_between("max dE00 of rgb2 below 5 um at 0 deg (expected ~25)",
                       by_name.at("rgb2")->dE00_R.angles.at(0).max, 22, 28);
@@ -184,8 +184,8 @@ int main(int argc, char** argv) {
     // ## ΔE00 against thickness
     //
     // The same numbers as curves, at normal incidence. Read it from the bottom: `fourier-table`
-    // and `lut` lie on the floor of the plot, below 10⁻⁴ almost everywhere (at 30°, between
-    // its tabulated angles, `lut` rises to 0.003 — the table above); `uniform81` stays under 0.06;
+    // and `lut` lie on the floor of the plot, below 10⁻⁴ almost everywhere (at 60°, between
+    // its tabulated angles, `lut` rises to 4·10⁻⁴ — the table above); `uniform81` stays under 0.06;
     // `uniform41` is fine until a few µm and then starts to alias; `adaptive:1` is flat between
     // 0.1 and 0.5, under half its bound (each cell of its calibration is accepted at 0.5·TOL,
     // to cover the points between the calibration samples); `fourier`'s

@@ -237,7 +237,7 @@ int main(int argc, char** argv) {
     // * `uniform41` (41 wavelengths, every 10 nm) composes nested films per wavelength, so a
     //   stack costs it no more than a single film: its single-film error below 1 µm is under
     //   0.09 ΔE00 (notebook 3). Expect p99 over film pixels below 0.5.
-    // * `lut` is exact for one film (p95 0.0025), but as a per-film scheme it composites the
+    // * `lut` is exact for one film (p95 0.00015), but as a per-film scheme it composites the
     //   films in RGB. `docs/schemes.md` measured that compositing error at p95 ≈ 2 for four
     //   films in a *white* room; the paper's room is coloured (daylight windows, warm lamps), and
     //   multiplying RGB triples is not multiplying spectra, so expect at least that much: a p95

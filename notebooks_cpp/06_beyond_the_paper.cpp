@@ -252,7 +252,7 @@ int main(int argc, char** argv) {
     // the phase), an approximation. Expect the measurements of `docs/schemes.md` (`--ior water`,
     // 0–5000 nm × 0°, 30°, 60°): `fourier` p95 1.4 and max 3.2, `fourier-table` p95 0.86 and
     // max 2.1 (within 5 %: the document rounds to two digits), `adaptive:1` below its bound of 1,
-    // and `lut` p95 0.0025. (With `--fast` the `lut` row is skipped: building its table with a
+    // and `lut` p95 0.00015. (With `--fast` the `lut` row is skipped: building its table with a
     // dispersive index takes about 5 s.)
 
     // %%
@@ -275,7 +275,7 @@ int main(int argc, char** argv) {
     nb.expect_near("fourier-table p95", w.at("fourier-table")->dE00_R.all.p95, 0.86, 0.05 * 0.86);
     nb.expect_near("fourier-table max", w.at("fourier-table")->dE00_R.all.max, 2.1, 0.05 * 2.1);
     nb.expect_between("adaptive:1 max (bound 1)", w.at("adaptive:1")->dE00_R.all.max, 0, 1);
-    if (!nb.fast()) nb.expect_near("lut p95", w.at("lut")->dE00_R.all.p95, 0.0025, 0.05 * 0.0025);
+    if (!nb.fast()) nb.expect_near("lut p95", w.at("lut")->dE00_R.all.p95, 0.000155, 0.05 * 0.000155);
 
     // %% [markdown]
     // ## 3. Coherence and thick films

@@ -11,6 +11,7 @@
 
 #include "colour/delta_e.h"
 #include "common/error.h"
+#include "common/parse.h"
 #include "geometry/cluster.h"
 #include "optics/thin_film.h"
 #include "thickness/thickness_field.h"
@@ -149,47 +150,31 @@ std::vector<double> delta_e00(std::span<const colour::XYZ> ref, std::span<const 
     return out;
 }
 
-// --- ReflectedTable ---------------------------------------------------------------------------
+// --- TabulatedReference -----------------------------------------------------------------------
 
-ReflectedTable::ReflectedTable(const spectral::Scheme& scheme, double max_thickness_nm, double step_nm, int cos_steps)
-    : m_scheme(&scheme), m_max_d(max_thickness_nm), m_step(step_nm), m_ncos(cos_steps) {
-    if (!(step_nm > 0) || !(max_thickness_nm >= 0) || cos_steps < 1)
-        throw Error("ReflectedTable: step (" + std::to_string(step_nm) + " nm) must be positive, max thickness (" +
-                    std::to_string(max_thickness_nm) + " nm) non-negative, cos steps (" + std::to_string(cos_steps) +
-                    ") at least 1");
-    m_n = scheme.options().ior(550.0);
-    m_nd = static_cast<int>(std::ceil(max_thickness_nm / step_nm)) + 2;  // u = d cos θt ≤ d
-    m_max_d = (m_nd - 2) * step_nm;
-    const size_t stride = static_cast<size_t>(m_ncos) + 1;
-    m_xyz.resize(static_cast<size_t>(m_nd) * stride);
-    parallel_over(m_xyz.size(), [&](size_t k) {
-        const double u = static_cast<double>(k / stride) * m_step;
-        const double w = static_cast<double>(k % stride) / m_ncos;
-        const double c = w * w;
-        m_xyz[k] = m_scheme->film(u / optics::cos_refracted(c, m_n), c).R;
-    });
+TabulatedReference::TabulatedReference(const spectral::Scheme& full, double max_thickness_nm)
+    : m_full(&full), m_max_d(max_thickness_nm) {
+    if (!(max_thickness_nm >= 0))
+        throw Error("tabulated reference: the maximum thickness (" + std::to_string(max_thickness_nm) +
+                    " nm) must be non-negative");
+    m_n = full.options().ior(550.0);
+    // The lut's optical path is 2 n d cos θt ≤ 2 n d: UMAX = 2 n max covers every angle.
+    const double u_max = std::max(2.0, std::ceil(2.0 * m_n * m_max_d));
+    if (u_max > 2e6)
+        throw Error("tabulated reference: films up to " + format_shortest(max_thickness_nm) +
+                    " nm thick are beyond the table (at most " + format_shortest(std::floor(2e6 / (2.0 * m_n))) +
+                    " nm); evaluate the reference directly");
+    m_lut = spectral::make_scheme("lut:2,65," + format_shortest(u_max), full.options(), "tabulated reference");
 }
 
-colour::XYZ ReflectedTable::operator()(double d, double cos_i) const {
+TabulatedReference::~TabulatedReference() = default;
+
+colour::XYZ TabulatedReference::operator()(double d, double cos_i) const {
     constexpr double kDirectBelow_nm = 20;
-    if (!(d >= 0) || d > m_max_d) return m_scheme->film(d, cos_i).R;
+    if (!(d >= 0) || d > m_max_d) return m_full->film(d, cos_i).R;
     const double c = std::clamp(cos_i, 0.0, 1.0);
-    // Phase ∝ d cos θt: along u = d cos θt the table sees only the phase, along √cos θi only the
-    // Fresnel terms (steepest at grazing incidence, where √ puts more nodes).
-    const double u = d * optics::cos_refracted(c, m_n);
-    // Below ~20 nm R grows like u², nearly black, where CIELAB magnifies relative errors: direct.
-    if (u < kDirectBelow_nm) return m_scheme->film(d, cos_i).R;
-    const double x = u / m_step, y = std::sqrt(c) * m_ncos;
-    const int i = std::min(static_cast<int>(x), m_nd - 2);
-    const int j = std::min(static_cast<int>(y), m_ncos - 1);
-    const double fu = x - i, fv = y - j;
-    const size_t stride = static_cast<size_t>(m_ncos) + 1;
-    const size_t k = static_cast<size_t>(i) * stride + static_cast<size_t>(j);
-    const colour::XYZ& a = m_xyz[k];
-    const colour::XYZ& b = m_xyz[k + 1];
-    const colour::XYZ& e = m_xyz[k + stride];
-    const colour::XYZ& g = m_xyz[k + stride + 1];
-    return (a * (1 - fv) + b * fv) * (1 - fu) + (e * (1 - fv) + g * fv) * fu;
+    if (d * optics::cos_refracted(c, m_n) < kDirectBelow_nm) return m_full->film(d, cos_i).R;
+    return m_lut->film(d, cos_i).R;
 }
 
 // --- statistics -------------------------------------------------------------------------------
@@ -267,7 +252,7 @@ void VertexColouring::update(const ThicknessMesh& tm, const Imath::V3d& eye, boo
         double dmax = 0;
         for (double d : tm.thickness_nm) dmax = std::max(dmax, d);
         if (!m_table || m_table->max_thickness_nm() < dmax)
-            m_table = std::make_unique<ReflectedTable>(*m_full, std::ceil(dmax / 100.0) * 100.0 + 100.0, 0.5, 64);
+            m_table = std::make_unique<TabulatedReference>(*m_full, std::ceil(dmax / 100.0) * 100.0 + 100.0);
         m_ref.resize(n);
         parallel_over(n, [&](size_t i) { m_ref[i] = (*m_table)(tm.thickness_nm[i], m_cos[i]); });
     } else {

@@ -71,30 +71,28 @@ std::vector<colour::XYZ> reflected_xyz(const spectral::Scheme& scheme, std::span
 std::vector<double> delta_e00(std::span<const colour::XYZ> reference, std::span<const colour::XYZ> test,
                               const colour::XYZ& white);
 
-/// A scheme's reflected XYZ tabulated over the optical path u = d cos θt (θt at the film index
-/// at 550 nm) and √cos θi, read back by bilinear interpolation. Along u only the phase varies
-/// and along √cos θi only the Fresnel terms, so a coarse grid is accurate; a plain
-/// (d, cos θi) grid is not (the phase also varies with the angle, fast for thick films, and the
-/// Airy terms are steep at grazing incidence). A cheap stand-in for an expensive scheme (`full`:
-/// 401 nodes) when colours must follow a moving camera; its error against direct evaluation is
-/// measured by the tests, its speed by bench_vertex_colours.
-class ReflectedTable {
+/// The reference's reflected XYZ read from a table: the `lut` scheme of the same options
+/// (spectral/per_film.h: the exact 1 nm integrals of Rs and Rp tabulated over the optical path
+/// u = 2 n d cos θt and √cos θi, Catmull–Rom in both), 2 nm in u × 64 steps in √cos θi, covering
+/// d ∈ [0, max] at every angle. Films thicker than that, and nearly black ones (d cos θt < 20 nm,
+/// where R grows like u² and CIELAB magnifies relative errors), are evaluated directly. A cheap
+/// stand-in for `full` (401 nodes) when colours must follow a moving camera; its error against
+/// direct evaluation is measured by the tests, its speed by bench_vertex_colours.
+class TabulatedReference {
 public:
-    /// \param max_thickness_nm  the table covers d ∈ [0, max]; thicker films are evaluated directly
-    /// \param step_nm           step in u (> 0)
-    /// \param cos_steps         intervals over √cos θi ∈ [0, 1] (≥ 1)
-    ReflectedTable(const spectral::Scheme& scheme, double max_thickness_nm, double step_nm, int cos_steps);
+    /// \param full              the scheme evaluated directly where the table does not serve
+    /// \param max_thickness_nm  the table covers d ∈ [0, max] (≥ 0)
+    TabulatedReference(const spectral::Scheme& full, double max_thickness_nm);
+    ~TabulatedReference();
     colour::XYZ operator()(double thickness_nm, double cos_i) const;
     double max_thickness_nm() const { return m_max_d; }
-    double step_nm() const { return m_step; }
-    int cos_steps() const { return m_ncos; }
-    size_t entries() const { return m_xyz.size(); }
+    /// The `lut` scheme behind the table.
+    const spectral::Scheme& table() const { return *m_lut; }
 
 private:
-    const spectral::Scheme* m_scheme;
-    double m_max_d, m_step, m_n = 1.33;
-    int m_nd, m_ncos;
-    std::vector<colour::XYZ> m_xyz;  ///< [iu * (m_ncos + 1) + iw]
+    const spectral::Scheme* m_full;
+    std::unique_ptr<spectral::Scheme> m_lut;
+    double m_max_d, m_n = 1.33;
 };
 
 /// Summary of a list of ΔE00 values.
@@ -115,7 +113,7 @@ Histogram histogram(std::span<const double> values, int bins, double hi);
 /// How the reference colours are computed.
 enum class ReferenceEvaluation {
     Direct,  ///< Scheme::film at every vertex
-    Table,   ///< a ReflectedTable of `full` (built once, on first use)
+    Table,   ///< a TabulatedReference of `full` (built once, on first use)
 };
 
 /// The colours of one scheme at every vertex.
@@ -159,7 +157,7 @@ private:
     spectral::SchemeOptions m_options;
     ReferenceEvaluation m_mode;
     std::unique_ptr<spectral::Scheme> m_full;
-    std::unique_ptr<ReflectedTable> m_table;
+    std::unique_ptr<TabulatedReference> m_table;
     std::vector<std::unique_ptr<spectral::Scheme>> m_built;
     colour::XYZ m_white;
     std::vector<double> m_cos;

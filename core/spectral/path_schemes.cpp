@@ -431,7 +431,7 @@ std::vector<SchemeDescription> describe_schemes() {
         {"fourier", "", "per film: Belcour & Barla 2017 Airy series with Gaussian fits of the weighted CMFs"},
         {"fourier-table", "", "per film: the same series with exact tabulated transforms of the weighted CMFs"},
         {"lut[:DU,NCOS,UMAX]", "DU nm step of optical path (4), NCOS cos nodes (65), UMAX nm (24000)",
-         "per film: exact 1 nm integrals tabulated over (optical path, cos theta), bicubic/linear"},
+         "per film: exact 1 nm integrals tabulated over optical path and sqrt(cos theta), bicubic"},
         {"adaptive:TOL", "TOL = dE00 bound, 0.01..50",
          "per evaluation the cheapest node set keeping dE00 <= TOL against full (calibrated, then verified)"},
     };

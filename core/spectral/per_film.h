@@ -9,7 +9,8 @@
 //   fourier-table  the same series with the exact transforms C(v) = Σ_λ w(λ) cos(2π v/λ) of the
 //                  1 nm weights, tabulated in v and interpolated (cubic Hermite).
 //   lut            exact 1 nm integrals of Rs and Rp tabulated over optical path u = 2 n d cos θt
-//                  and cos θi, interpolated (Catmull–Rom in u, linear in cos θi).
+//                  and √cos θi, interpolated (Catmull–Rom in both). Plateau's one colour table:
+//                  `plateau view --reference table` reads `full` from it too.
 //
 // Reference: L. Belcour, P. Barla, "A Practical Extension to Microfacet Theory for the Modeling
 // of Varying Iridescence", ACM TOG 36(4) (SIGGRAPH 2017), §4 and supplemental; the Poisson-

@@ -304,13 +304,24 @@ private:
 
 // ---- lut ----------------------------------------------------------------------------------
 
+/// Catmull–Rom weights of the four knots around t ∈ [0, 1) (uniform knots; Reference: E. Catmull,
+/// R. Rom, "A class of local interpolating splines", Computer Aided Geometric Design, 1974).
+void catmull_rom_weights(double t, double w[4]) {
+    const double t2 = t * t, t3 = t2 * t;
+    w[0] = 0.5 * (-t3 + 2 * t2 - t);
+    w[1] = 0.5 * (3 * t3 - 5 * t2 + 2);
+    w[2] = 0.5 * (-3 * t3 + 4 * t2 + t);
+    w[3] = 0.5 * (t3 - t2);
+}
+
 struct LutSpec {
     double du_nm = 4, u_max_nm = 24000;
     int n_cos = 65;
 };
 
-/// Rs and Rp XYZ on the grid u_i = i·du (optical path 2 n₀ d cos θt₀, n₀ = n(550 nm)),
-/// cos_j = j/(n_cos − 1), plus the incoherent limit per cos_j for u > u_max.
+/// Rs and Rp XYZ on the grid u_i = i·du (optical path 2 n₀ d cos θt₀, n₀ = n(550 nm)) ×
+/// √cos θi = w_j = j/(n_cos − 1), plus the incoherent limit per w_j for u > u_max. Nodes even in
+/// √cos θi lie closer together towards grazing incidence, where the Fresnel terms are steepest.
 struct LutTable {
     LutSpec spec;
     size_t nu = 0;
@@ -327,7 +338,8 @@ struct LutTable {
         // Isolated: this runs under a cache lock, so its threads must not pick up outer tasks.
         tbb::this_task_arena::isolate([&] {
             tbb::parallel_for(size_t(0), nc, [&](size_t j) {
-                const double ci = static_cast<double>(j) / static_cast<double>(nc - 1);
+                const double w = static_cast<double>(j) / static_cast<double>(nc - 1);
+                const double ci = w * w;
                 const double path = 2.0 * n0 * optics::cos_refracted(ci, n0);  // u per nm of thickness
                 for (size_t i = 0; i < nu; ++i) {
                     const double d = path > 0 ? static_cast<double>(i) * s.du_nm / path : 0.0;
@@ -362,32 +374,34 @@ public:
         cos_i = std::clamp(cos_i, 0.0, 1.0);
         d = std::max(d, 0.0);
         const double u = 2.0 * L.n0 * optics::cos_refracted(cos_i, L.n0) * d;
-        const double cj = cos_i * (L.spec.n_cos - 1);
-        size_t j = std::min(static_cast<size_t>(cj), static_cast<size_t>(L.spec.n_cos - 2));
-        const double tc = cj - static_cast<double>(j);
+        // Catmull–Rom in u (R is even in u: mirror below 0; clamp at the top) and in √cos θi
+        // (clamped at both ends).
+        const double y = std::sqrt(cos_i) * (L.spec.n_cos - 1);
+        const long j = std::min(static_cast<long>(y), static_cast<long>(L.spec.n_cos) - 2);
+        double wc[4];
+        catmull_rom_weights(y - static_cast<double>(j), wc);
+        size_t rows[4];
+        for (long q = 0; q < 4; ++q) rows[q] = static_cast<size_t>(std::clamp(j - 1 + q, 0L, L.spec.n_cos - 1L));
         double r[6] = {0, 0, 0, 0, 0, 0};
         const bool incoherent =
             (m_options.incoherent_above_nm >= 0 && d >= m_options.incoherent_above_nm) || !(u <= L.spec.u_max_nm);
         if (incoherent) {
-            for (int k = 0; k < 6; ++k) r[k] = (1 - tc) * L.incoherent[j * 6 + k] + tc * L.incoherent[(j + 1) * 6 + k];
+            for (int q = 0; q < 4; ++q)
+                for (int k = 0; k < 6; ++k) r[k] += wc[q] * L.incoherent[rows[q] * 6 + k];
         } else {
-            // Catmull–Rom in u (R is even in u: mirror below 0; clamp at the top), linear in cos.
             const double x = u / L.spec.du_nm;
             const long i = std::min(static_cast<long>(x), static_cast<long>(L.nu) - 2);
-            const double t = x - static_cast<double>(i);
-            const double t2 = t * t, t3 = t2 * t;
-            const double w0 = 0.5 * (-t3 + 2 * t2 - t), w1 = 0.5 * (3 * t3 - 5 * t2 + 2);
-            const double w2 = 0.5 * (-3 * t3 + 4 * t2 + t), w3 = 0.5 * (t3 - t2);
+            double wu[4];
+            catmull_rom_weights(x - static_cast<double>(i), wu);
             const long last = static_cast<long>(L.nu) - 1;
             const long i0 = std::abs(i - 1), i3 = std::min(i + 2, last);
-            for (int jj = 0; jj < 2; ++jj) {
-                const float* row = &L.cells[(j + jj) * L.nu * 6];
-                const double wc = jj ? tc : 1 - tc;
+            for (int q = 0; q < 4; ++q) {
+                const float* row = &L.cells[rows[q] * L.nu * 6];
                 const float* a = row + i0 * 6;
                 const float* b = row + i * 6;
                 const float* c = row + (i + 1) * 6;
                 const float* e = row + i3 * 6;
-                for (int k = 0; k < 6; ++k) r[k] += wc * (w0 * a[k] + w1 * b[k] + w2 * c[k] + w3 * e[k]);
+                for (int k = 0; k < 6; ++k) r[k] += wc[q] * (wu[0] * a[k] + wu[1] * b[k] + wu[2] * c[k] + wu[3] * e[k]);
             }
         }
         FilmColourSP out;

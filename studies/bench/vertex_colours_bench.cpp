@@ -45,13 +45,16 @@ BENCHMARK(BM_Reference_Direct)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Reference_TableBuild(benchmark::State& state) {
     const auto& s = setup();
-    for (auto _ : state) benchmark::DoNotOptimize(render::ReflectedTable(*s.full, 1100, 0.5, 64).entries());
+    for (auto _ : state) {
+        const render::TabulatedReference table(*s.full, 1100);
+        benchmark::DoNotOptimize(&table.table());
+    }
 }
 BENCHMARK(BM_Reference_TableBuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Reference_TableLookup(benchmark::State& state) {
     const auto& s = setup();
-    const render::ReflectedTable table(*s.full, 1100, 0.5, 64);
+    const render::TabulatedReference table(*s.full, 1100);
     std::vector<colour::XYZ> out(s.cos_i.size());
     for (auto _ : state) {
         for (size_t i = 0; i < out.size(); ++i) out[i] = table(s.mesh.thickness_nm[i], s.cos_i[i]);

@@ -361,7 +361,8 @@ void register_view(CLI::App& root, Action& chosen) {
         "key presses applied before the screenshot, comma-separated (n,p,t,i,[,],d,Left,Right,Up,Down,r,h)");
     sub->add_flag("--help-overlay", o->help_overlay, "start with the key help shown");
     sub->add_option("--reference", o->reference,
-                    "how full is evaluated: direct (401 nodes per vertex) or table (0.5 nm x 1/64 cos table, bilinear)")
+                    "how full is evaluated: direct (401 nodes per vertex) or table (the lut scheme: 2 nm x 1/64 "
+                    "sqrt(cos), bicubic)")
         ->capture_default_str();
     sub->add_flag("--quiet", o->quiet, "no messages from the interactive window");
     add_scheme_options(sub, o->scheme_text);

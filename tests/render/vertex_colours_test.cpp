@@ -133,11 +133,12 @@ TEST(VertexColours, ColoursFollowTheViewpoint) {
 }
 
 TEST(VertexColours, TableOfFullStaysBelowOneTwentiethOfDeltaE00) {
-    // The optional table of `full` (0.5 nm in u = d cos θt × 1/64 in √cos θi, bilinear) must not
-    // add visible error to the reference (a just-noticeable difference is ΔE00 ≈ 1): measured
-    // over random (d, cos θi) in [0, 1500 nm] × [0.01, 1] (θi up to 89.4°).
+    // The optional table of `full` (the `lut` scheme: 2 nm in u = 2 n d cos θt × 1/64 in
+    // √cos θi, Catmull–Rom in both) must not add visible error to the reference (a
+    // just-noticeable difference is ΔE00 ≈ 1): measured over random (d, cos θi) in
+    // [0, 1500 nm] × [0.01, 1] (θi up to 89.4°).
     const auto full = spectral::make_scheme("full", {});
-    const ReflectedTable table(*full, 1500, 0.5, 64);
+    const TabulatedReference table(*full, 1500);
     const colour::XYZ white = colour::Colorimeter(colour::Observer::CIE1931_2deg, colour::Illuminant::D65()).white();
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<double> ud(0, 1500), uc(0.01, 1);
