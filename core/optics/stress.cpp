@@ -13,6 +13,7 @@
 #include <numbers>
 #include <vector>
 
+#include "common/random.h"
 #include "optics/thin_film.h"
 #include "spectral/film_kernel.h"
 
@@ -22,15 +23,15 @@ namespace {
 
 using LD = long double;
 
+/// The SplitMix64 generator: the finaliser of a counter advanced by the golden-ratio increment.
 struct Rng {
     std::uint64_t s;
     std::uint64_t next() {
-        std::uint64_t x = (s += 0x9E3779B97F4A7C15ull);
-        x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-        x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-        return x ^ (x >> 31);
+        const std::uint64_t h = splitmix64(s);  // finalises s + 0x9E3779B97F4A7C15
+        s += 0x9E3779B97F4A7C15ull;
+        return h;
     }
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+    double uniform() { return uniform01(next()); }
     bool chance(double p) { return uniform() < p; }
 };
 

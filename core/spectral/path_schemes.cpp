@@ -180,8 +180,7 @@ std::string HeroScheme::name() const {
 }
 
 double HeroScheme::hero_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t k) {
-    const std::uint64_t h = splitmix64(splitmix64(splitmix64(seed) ^ stream) ^ k);
-    return static_cast<double>(h >> 11) * 0x1.0p-53;
+    return uniform01(splitmix64(splitmix64(splitmix64(seed) ^ stream) ^ k));
 }
 
 void HeroScheme::hero_indices(double u, std::uint32_t* out) const {

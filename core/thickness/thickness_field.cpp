@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "common/parse.h"
+#include "common/random.h"
 
 namespace plateau::thickness {
 
@@ -13,13 +14,6 @@ namespace {
 /// Standard deviation of one octave of gradient_noise over random points (measured: 0.270 over
 /// 2·10⁵ samples).
 constexpr double kOctaveRms = 0.27;
-
-inline std::uint64_t splitmix64(std::uint64_t x) {
-    x += 0x9E3779B97F4A7C15ull;
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-    return x ^ (x >> 31);
-}
 
 /// Lattice hash (the "lowbias32" finaliser of C. Wellons, 2018, over a mix of the coordinates).
 inline std::uint32_t hash(std::uint32_t x, std::uint32_t y, std::uint32_t z, std::uint32_t s) {
