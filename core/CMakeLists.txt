@@ -33,6 +33,7 @@ add_library(plateau_core STATIC
   common/error.cpp
   common/parse.cpp
   common/json_reader.cpp
+  common/statistics.cpp
   optics/ior.cpp
   optics/stress.cpp
   colour/cie.cpp

@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
     };
     // Per-pixel ΔE00 against full, split by whether the pixel's ray crosses a film.
     struct Errors {
-        render::ImageErrorStats all, film, room;
+        DeltaEStats all, film, room;
         std::vector<float> map;
     };
     const auto errors = [&](const std::string& preset, const std::string& spec) {
@@ -156,15 +156,15 @@ int main(int argc, char** argv) {
         const auto& hits = ref.aovs.at(0).second;  // the "hits" AOV
         std::vector<float> film, room;
         for (size_t p = 0; p < e.map.size(); ++p) (hits[p] > 0 ? film : room).push_back(e.map[p]);
-        e.all = render::image_error_stats(e.map);
-        e.film = render::image_error_stats(film);
-        e.room = render::image_error_stats(room);
+        e.all = delta_e_stats(e.map);
+        e.film = delta_e_stats(film);
+        e.room = delta_e_stats(room);
         return e;
     };
     render_with("120cell", "full");
     render_with("120cell", "rgb2");
     const Errors e120 = errors("120cell", "rgb2");
-    nb.printf("rgb2 vs full: %zu film pixels: mean %.2f, p95 %.2f, p99 %.2f, max %.2f dE00\n", e120.film.pixels,
+    nb.printf("rgb2 vs full: %zu film pixels: mean %.2f, p95 %.2f, p99 %.2f, max %.2f dE00\n", e120.film.count,
               e120.film.mean, e120.film.p95, e120.film.p99, e120.film.max);
     nb.expect_between("max dE00 over the pixels that see no film", e120.room.max, 0, 0.1);
     nb.expect_between("p95 dE00 over film pixels", e120.film.p95, 3, 15);
@@ -219,7 +219,7 @@ int main(int argc, char** argv) {
     render_with("hypercube", "full");
     render_with("hypercube", "rgb2");
     const Errors ecube = errors("hypercube", "rgb2");
-    nb.printf("rgb2 vs full: %zu film pixels: mean %.2f, p95 %.2f, p99 %.2f, max %.2f dE00\n", ecube.film.pixels,
+    nb.printf("rgb2 vs full: %zu film pixels: mean %.2f, p95 %.2f, p99 %.2f, max %.2f dE00\n", ecube.film.count,
               ecube.film.mean, ecube.film.p95, ecube.film.p99, ecube.film.max);
     nb.expect_between("max dE00 over the pixels that see no film", ecube.room.max, 0, 0.1);
     nb.expect_between("p95 dE00 over film pixels", ecube.film.p95, 3, 15);

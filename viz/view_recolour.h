@@ -35,7 +35,7 @@ struct RecolourFrame {
     std::vector<std::uint8_t> rgb_full;
     std::vector<std::vector<std::uint8_t>> rgb;  ///< per scheme
     std::vector<std::vector<float>> dE;          ///< per scheme
-    std::vector<render::DeltaEStats> stats;
+    std::vector<DeltaEStats> stats;
     RecolourTiming timing;
     std::string error;  ///< a 4D rotation step that could not be built
 };

@@ -78,10 +78,10 @@ struct ViewerReport {
     size_t vertices = 0, triangles = 0;
     double exposure_stops = 0;
     bool exposure_auto = true;
-    std::vector<RecolourTiming> recolours;   ///< every recolouring shown, in order
-    double render_s = 0;                     ///< the last render of the window (screenshots)
-    std::vector<render::DeltaEStats> stats;  ///< per scheme, at the final view
-    std::string screenshot;                  ///< written PNG, if any
+    std::vector<RecolourTiming> recolours;  ///< every recolouring shown, in order
+    double render_s = 0;                    ///< the last render of the window (screenshots)
+    std::vector<DeltaEStats> stats;         ///< per scheme, at the final view
+    std::string screenshot;                 ///< written PNG, if any
 };
 
 /// Runs the viewer: an interactive window (needs an X display), or — with settings.screenshot —

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/statistics.h"
 #include "io/ocio.h"
 
 namespace plateau::io {
@@ -20,10 +21,7 @@ double auto_exposure_to_unit(std::span<const float> rgb, double percentile) {
     peaks.reserve(rgb.size() / 3);
     for (size_t i = 0; i + 2 < rgb.size(); i += 3) peaks.push_back(std::max({rgb[i], rgb[i + 1], rgb[i + 2]}));
     if (peaks.empty()) return 0;
-    const double q = std::clamp(percentile, 0.0, 1.0);
-    const size_t k = static_cast<size_t>(q * static_cast<double>(peaks.size() - 1));
-    std::nth_element(peaks.begin(), peaks.begin() + static_cast<long>(k), peaks.end());
-    const double p = peaks[k];
+    const double p = select_percentile(std::span<float>(peaks), percentile);
     return p > 1e-6 ? std::log2(1.0 / p) : 0.0;
 }
 

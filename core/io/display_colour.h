@@ -18,8 +18,8 @@ namespace plateau::io {
 /// Converts packed XYZ (D65) floats to linear Rec.709 through OCIO (returns a new buffer).
 std::vector<float> xyz_to_linear_rec709(std::span<const float> xyz);
 
-/// Exposure in stops that maps the `percentile` (in [0, 1]) of the brightest channel of packed
-/// linear RGB to 1; 0 when there is no colour brighter than 1e-6.
+/// Exposure in stops that maps the `percentile` (in [0, 1]; nearest rank, common/statistics.h) of
+/// the brightest channel of packed linear RGB to 1; 0 when there is no colour brighter than 1e-6.
 double auto_exposure_to_unit(std::span<const float> linear_rgb, double percentile = 0.995);
 
 /// Exposure, hue-preserving compression above 1, the OCIO sRGB display transform and 8-bit

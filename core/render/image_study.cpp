@@ -9,21 +9,6 @@
 
 namespace plateau::render {
 
-ImageErrorStats image_error_stats(std::vector<float> v) {
-    ImageErrorStats s;
-    s.pixels = v.size();
-    if (v.empty()) return s;
-    double sum = 0;
-    for (float x : v) sum += x;
-    s.mean = sum / double(v.size());
-    std::sort(v.begin(), v.end());
-    const auto q = [&](double f) { return double(v[size_t(std::lround(f * double(v.size() - 1)))]); };
-    s.p95 = q(0.95);
-    s.p99 = q(0.99);
-    s.max = v.back();
-    return s;
-}
-
 std::vector<float> delta_e_map(const RenderResult& a, const RenderResult& b, double exposure_stops) {
     PLATEAU_CHECK(a.xyz.size() == b.xyz.size());
     const double g = std::exp2(exposure_stops);
@@ -85,12 +70,12 @@ ImageStudy run_image_study(const SceneSettings& s, const BuiltScene& b, const st
     st.exposure_stops = s.output.exposure_auto ? 0.0 : s.output.exposure_stops;
     RenderResult ref;
     st.reference = timed(s, b, "full", repeats, ref, render);
-    st.reference.dE00 = image_error_stats(std::vector<float>(ref.xyz.size() / 3, 0.0f));
+    st.reference.dE00 = delta_e_stats(std::vector<float>(ref.xyz.size() / 3, 0.0f));
     for (const auto& spec : schemes) {
         RenderResult r;
         ImageStudyEntry e = timed(s, b, spec, repeats, r, render);
         e.dE00_map = delta_e_map(ref, r, st.exposure_stops);
-        e.dE00 = image_error_stats(e.dE00_map);
+        e.dE00 = delta_e_stats(e.dE00_map);
         st.entries.push_back(std::move(e));
     }
     return st;

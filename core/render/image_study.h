@@ -10,22 +10,17 @@
 #include <string>
 #include <vector>
 
+#include "common/statistics.h"
 #include "render/scene.h"
 
 namespace plateau::render {
-
-struct ImageErrorStats {
-    double mean = 0, p95 = 0, p99 = 0, max = 0;
-    size_t pixels = 0;
-};
-ImageErrorStats image_error_stats(std::vector<float> dE);
 
 struct ImageStudyEntry {
     std::string scheme;
     size_t nodes = 0;
     std::vector<double> times_s;  ///< render time of every repeat
     double median_time_s = 0;
-    ImageErrorStats dE00;
+    DeltaEStats dE00;             ///< per-pixel ΔE00 (common/statistics.h); count = pixels
     std::vector<float> dE00_map;  ///< per pixel
 };
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "common/error.h"
+#include "common/statistics.h"
 #include "io/atomic_file.h"
 #include "io/ocio.h"
 
@@ -59,9 +60,8 @@ double auto_exposure_stops(const RenderResult& r) {
     y.reserve(r.xyz.size() / 3);
     for (size_t i = 1; i < r.xyz.size(); i += 3) y.push_back(r.xyz[i]);
     if (y.empty()) return 0;
-    const size_t k = size_t(0.99 * double(y.size() - 1));
-    std::nth_element(y.begin(), y.begin() + long(k), y.end());
-    return y[k] > 1e-6 ? std::log2(0.8 / y[k]) : 0.0;
+    const double p = select_percentile(std::span<float>(y), 0.99);
+    return p > 1e-6 ? std::log2(0.8 / p) : 0.0;
 }
 
 double write_render_outputs(const RenderResult& r, const OutputSettings& o,

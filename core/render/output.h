@@ -28,7 +28,8 @@ std::vector<float> render_rgb(const RenderResult& r, const std::string& colorspa
 io::FloatImage render_exr_image(const RenderResult& r, const std::string& colorspace,
                                 const std::vector<io::ImageAttribute>& metadata);
 
-/// The exposure (stops) that auto-exposure would choose.
+/// The exposure (stops) that auto-exposure would choose: the 99th percentile of Y (nearest rank,
+/// common/statistics.h) maps to 0.8.
 double auto_exposure_stops(const RenderResult& r);
 
 /// Writes the requested files; returns the PNG exposure used.

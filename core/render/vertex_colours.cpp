@@ -179,27 +179,6 @@ colour::XYZ TabulatedReference::operator()(double d, double cos_i) const {
 
 // --- statistics -------------------------------------------------------------------------------
 
-DeltaEStats delta_e_stats(std::span<const double> dE) {
-    DeltaEStats s;
-    s.count = dE.size();
-    if (dE.empty()) return s;
-    std::vector<double> v(dE.begin(), dE.end());
-    double sum = 0;
-    for (double x : v) sum += x;
-    s.mean = sum / static_cast<double>(v.size());
-    std::sort(v.begin(), v.end());
-    // Nearest-rank percentiles: the smallest value with at least q of the data at or below it.
-    const auto rank = [&](double q) {
-        const size_t k = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
-        return v[std::clamp<size_t>(k, 1, v.size()) - 1];
-    };
-    s.p50 = rank(0.50);
-    s.p95 = rank(0.95);
-    s.p99 = rank(0.99);
-    s.max = v.back();
-    return s;
-}
-
 Histogram histogram(std::span<const double> values, int bins, double hi) {
     if (bins < 1) throw Error("histogram: at least one bin is needed (got " + std::to_string(bins) + ")");
     if (!(hi > 0)) hi = 1;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "colour/colorimetry.h"
+#include "common/statistics.h"
 #include "geometry/types.h"
 #include "spectral/scheme.h"
 
@@ -95,13 +96,6 @@ private:
     double m_max_d, m_n = 1.33;
 };
 
-/// Summary of a list of ΔE00 values.
-struct DeltaEStats {
-    size_t count = 0;
-    double mean = 0, p50 = 0, p95 = 0, p99 = 0, max = 0;
-};
-DeltaEStats delta_e_stats(std::span<const double> dE);
-
 /// Counts of values in `bins` equal bins over [0, hi]; values above hi go to the last bin.
 struct Histogram {
     double hi = 1;
@@ -123,7 +117,7 @@ struct SchemeColours {
     size_t nodes = 0;              ///< wavelength nodes (0 for per-film schemes)
     std::vector<colour::XYZ> xyz;  ///< reflected XYZ per vertex
     std::vector<double> dE00;      ///< ΔE00 against the reference per vertex
-    DeltaEStats stats;
+    DeltaEStats stats;             ///< of dE00 (common/statistics.h)
 };
 
 /// Time spent by the last update(), in seconds.

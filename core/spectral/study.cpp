@@ -38,27 +38,6 @@ const std::vector<double>& threshold_levels() {
     return v;
 }
 
-DeltaEStats delta_e_stats(const std::vector<double>& v, const std::vector<double>& d) {
-    DeltaEStats s;
-    s.count = v.size();
-    if (v.empty()) return s;
-    double sum = 0;
-    for (size_t i = 0; i < v.size(); ++i) {
-        sum += v[i];
-        if (v[i] > s.max || i == 0) {
-            s.max = v[i];
-            s.max_at_nm = d[i];
-        }
-    }
-    s.mean = sum / static_cast<double>(v.size());
-    std::vector<double> sorted = v;
-    std::sort(sorted.begin(), sorted.end());
-    // Nearest-rank 95th percentile.
-    const size_t rank = static_cast<size_t>(std::ceil(0.95 * static_cast<double>(sorted.size())));
-    s.p95 = sorted[std::max<size_t>(rank, 1) - 1];
-    return s;
-}
-
 namespace {
 
 double cos_deg(double a) { return std::max(0.0, std::sin((90.0 - a) * std::numbers::pi / 180.0)); }
@@ -314,7 +293,7 @@ std::string study_csv(const StudyResult& res) {
 
 namespace {
 nlohmann::json stats_json(const DeltaEStats& s) {
-    return {{"count", s.count}, {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}, {"max_at_nm", s.max_at_nm}};
+    return {{"count", s.count}, {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}, {"max_at_nm", s.max_at}};
 }
 nlohmann::json summary_json(const SchemeSummary& S) {
     nlohmann::json j;

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "colour/colorimetry.h"
+#include "common/statistics.h"
 #include "spectral/scheme.h"
 
 namespace plateau::spectral {
@@ -54,14 +55,6 @@ struct StudyConfig {
     bool measure_time = true;
 };
 
-/// ΔE00 statistics of a set of points.
-struct DeltaEStats {
-    size_t count = 0;
-    double mean = 0, p95 = 0, max = 0;
-    double max_at_nm = 0;  ///< thickness of the maximum
-};
-DeltaEStats delta_e_stats(const std::vector<double>& values, const std::vector<double>& thickness_nm);
-
 /// The thickness bands of the summaries: 0–300, 300–1000, 1000–2000, 2000–5000 nm (and
 /// ">5000" when the grid goes beyond).
 struct Band {
@@ -76,6 +69,8 @@ struct Thresholds {
     std::map<double, double> first_above_nm, last_above_nm;
 };
 
+/// ΔE00 summaries (common/statistics.h: nearest-rank percentiles; max_at is the thickness of the
+/// maximum, nm).
 struct SchemeSummary {
     DeltaEStats all;
     std::map<std::string, DeltaEStats> bands;  ///< by band name

@@ -94,7 +94,7 @@ int run_images(const ImagesOptions& o) {
         const bool quote = e.scheme.find(',') != std::string::npos;
         std::snprintf(buf, sizeof buf, "%s%s%s,%zu,%.6g,%.4g,%.6g,%.6g,%.6g,%.6g,%zu\n", quote ? "\"" : "",
                       e.scheme.c_str(), quote ? "\"" : "", e.nodes, e.median_time_s, speedup, e.dE00.mean, e.dE00.p95,
-                      e.dE00.p99, e.dE00.max, e.dE00.pixels);
+                      e.dE00.p99, e.dE00.max, e.dE00.count);
         csv += buf;
         j["schemes"].push_back(
             {{"scheme", e.scheme},
