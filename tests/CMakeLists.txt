@@ -10,7 +10,8 @@ function(plateau_add_test_suite name)
 endfunction()
 
 plateau_add_test_suite(test_common common/parse_test.cpp common/json_reader_test.cpp)
-plateau_add_test_suite(test_optics optics/thin_film_test.cpp optics/ior_test.cpp optics/stress_test.cpp)
+plateau_add_test_suite(test_optics optics/thin_film_test.cpp optics/film_model_test.cpp optics/ior_test.cpp
+  optics/stress_test.cpp)
 plateau_add_test_suite(test_colour colour/cie_test.cpp colour/colorimetry_test.cpp colour/delta_e_test.cpp)
 plateau_add_test_suite(test_spectral spectral/scheme_test.cpp spectral/chart_test.cpp spectral/film_kernel_test.cpp
   spectral/schemes_more_test.cpp spectral/study_test.cpp)

@@ -78,14 +78,4 @@ inline DD dd_sqrt(DD a) {
 /// [−1/2, 1/2] (to rounding). hi − rint(hi) is exact (Sterbenz), so only lo is added.
 inline double dd_frac(DD x) { return (x.hi - std::nearbyint(x.hi)) + x.lo; }
 
-/// 2 n cos θt = 2 √((n − 1)(n + 1) + cos²θi), the fringes per nm of thickness per 1/λ, in
-/// double-double. (n − 1) is exact for n ∈ [1, 4) (Sterbenz); the rest is compensated.
-inline DD fringes_per_nm_dd(double cos_i, double n) {
-    const DD np1 = two_sum(n, 1.0);
-    const DD n2m1 = dd_mul(np1, n - 1.0);
-    const DD c2 = two_prod(cos_i, cos_i);
-    const DD r = dd_sqrt(dd_add(n2m1, c2));
-    return {2.0 * r.hi, 2.0 * r.lo};
-}
-
 }  // namespace plateau::optics

@@ -209,8 +209,8 @@ void run_chunk(std::uint64_t seed, std::uint64_t chunk, std::uint64_t count, Loc
         spectral::FilmNodes nodes = spectral::FilmNodes::make(lam, nn);
         spectral::film_kernel_sp<double>(nodes, d, ci, {od[0], od[1], od[2], od[3]});
         spectral::film_kernel_sp<float>(nodes, d, cf, {of[0], of[1], of[2], of[3]});
-        const bool rec = kind == 2 && nodes.even_wavenumber && nodes.constant_ior;
-        const char* path = rec ? "kernel-recurrence" : (nodes.constant_ior ? "kernel-constant" : "kernel-dispersive");
+        const bool rec = kind == 2 && nodes.even_wavenumber && nodes.constant_ior();
+        const char* path = rec ? "kernel-recurrence" : (nodes.constant_ior() ? "kernel-constant" : "kernel-dispersive");
         for (size_t k = 0; k < K && done < count; ++k, ++done) {
             RT4 ref_d, ref_f;
             if (rec) {

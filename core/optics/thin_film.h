@@ -37,6 +37,7 @@
 #include <type_traits>
 
 #include "optics/compensated.h"
+#include "optics/film_model.h"
 
 namespace plateau::optics {
 
@@ -88,14 +89,8 @@ struct FilmConstants {
     double fringes_per_nm;  ///< 2 n cos_t: φ/2 = π · fringes_per_nm · d / λ
 
     static FilmConstants make(Real cos_i, Real n) {
-        const Real n2m1 = (n - Real(1)) * (n + Real(1));
-        const Real n2 = n * n;
-        const Real ci2 = cos_i * cos_i;
-        const Real ncos_t2 = n2m1 + ci2;  // (n cos θt)²
-        const Real dp = n2m1 * ((n2 + Real(1)) * ci2 - Real(1)) / n2;
-        const double nd = double(n), cd = double(cos_i);
-        const double fringes = 2.0 * std::sqrt((nd - 1.0) * (nd + 1.0) + cd * cd);
-        return {Real(4) * ci2 * ncos_t2, n2m1 * n2m1, dp * dp, fringes};
+        const AiryTerms<Real> t = airy_terms<Real>(cos_i * cos_i, (n - Real(1)) * (n + Real(1)), n * n);
+        return {t.A, t.Bs, t.Bp, optical_path_per_nm(double(cos_i), double(n))};
     }
 };
 
@@ -139,7 +134,7 @@ inline FilmRT<Real> thin_film(Real thickness_nm, Real cos_i, Real n, Real lambda
     // φ/2 = 2π n d cos_t / λ  ⇒  sin²(φ/2) = sin²(π · 2 n cos_t · d / λ).
     if constexpr (std::is_same_v<Real, double>) {
         if (!(thickness_nm > 0)) return film_rt_from_sin2(c, 0.0);
-        const DD x = dd_mul(dd_mul(fringes_per_nm_dd(cos_i, n), thickness_nm), dd_reciprocal(lambda_nm));
+        const DD x = dd_mul(dd_mul(optical_path_per_nm_dd(cos_i, n), thickness_nm), dd_reciprocal(lambda_nm));
         const double s = std::sin(std::numbers::pi * dd_frac(x));
         return film_rt_from_sin2(c, s * s);
     } else {

@@ -39,7 +39,7 @@ struct AdaptiveScheme::Calibration {
 };
 
 AdaptiveScheme::AdaptiveScheme(const SchemeOptions& o, double tol) : PerFilmScheme(o), m_tol(tol) {
-    m_n0 = o.ior(550.0);
+    m_n0 = optics::FilmModel(o.ior).table_index();
     static std::mutex mutex;
     static std::map<std::string, std::weak_ptr<const Calibration>> cache;
     const std::string key =
@@ -82,7 +82,7 @@ AdaptiveScheme::AdaptiveScheme(const SchemeOptions& o, double tol) : PerFilmSche
             const double th0 = kAngleEdges[band], th1 = kAngleEdges[band + 1];
             for (double th : {th0, 0.5 * (th0 + th1), th1}) {
                 const double ci = std::max(0.0, std::cos(th * std::numbers::pi / 180.0));
-                const double path = 2.0 * n0 * optics::cos_refracted(ci, n0);
+                const double path = optics::optical_path_per_nm(ci, n0);
                 for (int k = 0; k < nu; ++k) {
                     const double u = u0 + (u1 - u0) * k / (nu - 1);
                     const double d = path > 0 ? u / path : 0.0;
@@ -117,7 +117,7 @@ std::string AdaptiveScheme::name() const { return "adaptive:" + format_shortest(
 const Scheme& AdaptiveScheme::choose(double d, double cos_i) const {
     const Calibration& C = *m_cal;
     cos_i = std::clamp(cos_i, 0.0, 1.0);
-    const double u = 2.0 * m_n0 * optics::cos_refracted(cos_i, m_n0) * std::max(d, 0.0);
+    const double u = optics::optical_path_per_nm(cos_i, m_n0) * std::max(d, 0.0);
     const size_t iu = static_cast<size_t>(std::upper_bound(C.edges.begin(), C.edges.end(), u) - C.edges.begin()) - 1;
     int band = 0;
     while (band + 1 < kAngleBands && cos_i < C.cos_edges[band + 1]) ++band;

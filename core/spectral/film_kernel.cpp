@@ -12,10 +12,10 @@ namespace plateau::spectral {
 
 using optics::DD;
 
-FilmNodes FilmNodes::make(std::span<const double> lambda_nm, const optics::IorModel& ior) {
+FilmNodes FilmNodes::make(std::span<const double> lambda_nm, const optics::FilmModel& film) {
     std::vector<double> n;
     n.reserve(lambda_nm.size());
-    for (double l : lambda_nm) n.push_back(ior(l));
+    for (double l : lambda_nm) n.push_back(film.index(l));
     return make(lambda_nm, n);
 }
 
@@ -28,14 +28,16 @@ FilmNodes FilmNodes::make(std::span<const double> lambda_nm, std::span<const dou
     f.inv_lambda_hi.resize(N);
     f.inv_lambda_lo.resize(N);
     f.n2m1.resize(N);
+    bool constant = true;
     for (size_t k = 0; k < N; ++k) {
         PLATEAU_CHECK(lambda_nm[k] > 0 && n[k] >= 1);
         const DD r = optics::dd_reciprocal(lambda_nm[k]);
         f.inv_lambda_hi[k] = r.hi;
         f.inv_lambda_lo[k] = r.lo;
         f.n2m1[k] = (n[k] - 1.0) * (n[k] + 1.0);
-        f.constant_ior = f.constant_ior && n[k] == n[0];
+        constant = constant && n[k] == n[0];
     }
+    f.kind = constant ? optics::FilmModel::Kind::ConstantIndex : optics::FilmModel::Kind::DispersiveIndex;
     // Even in wavenumber: 1/λ_k − (σ₀ + kΔσ) below 1e-15 relative for every node.
     if (N >= 3) {
         const double s0 = f.inv_lambda_hi[0], ds = (f.inv_lambda_hi[N - 1] - s0) / static_cast<double>(N - 1);
@@ -56,7 +58,7 @@ void FilmNodes::gather(std::span<const std::uint32_t> idx, FilmNodes& out) const
     out.inv_lambda_lo.resize(N);
     out.n.resize(N);
     out.n2m1.resize(N);
-    out.constant_ior = constant_ior;
+    out.kind = kind;
     out.even_wavenumber = false;
     for (size_t k = 0; k < N; ++k) {
         const size_t i = idx[k];
@@ -122,15 +124,12 @@ constexpr double kMaxPhase = 1e15;
 
 constexpr size_t kChunk = 256;
 
-/// Per-hit Fresnel terms (constant index).
+/// Per-hit Airy terms (constant index), from the film model's one derivation.
 template <class Real>
-struct HitTerms {
-    Real A, Bs, Bp;
-};
+using HitTerms = optics::AiryTerms<Real>;
 template <class Real>
-HitTerms<Real> hit_terms(Real cos_i, double n2m1_d, double n_d) {
+HitTerms<Real> hit_terms(Real cos_i, double n_d) {
     const auto c = optics::FilmConstants<Real>::make(cos_i, static_cast<Real>(n_d));
-    (void)n2m1_d;
     // At normal incidence s and p are the same wave (Bp = Bs exactly; the two formulas differ
     // by rounding): one polarisation is then evaluated (docs/design.md §7).
     return {c.A, c.Bs, cos_i == Real(1) ? c.Bs : c.Bp};
@@ -288,24 +287,19 @@ void airy_dispersive(const FilmNodes& nd, size_t k0, size_t m, double d, Real co
     for (size_t k = 0; k < m; ++k) {
         Real f;
         if constexpr (Compensated) {
-            const DD F = optics::fringes_per_nm_dd(cid, nn[k]);
+            const DD F = optics::optical_path_per_nm_dd(cid, nn[k]);
             const DD x = optics::dd_mul(optics::dd_mul(F, d), DD{ih[k], il[k]});
             f = (x.hi - round_nearest(x.hi)) + x.lo;
         } else {
-            const double F = 2.0 * std::sqrt(n2m1[k] + cid * cid);
-            const double p = F * d * ih[k];
+            const double p = optics::optical_path_per_nm(cid, nn[k]) * d * ih[k];
             f = static_cast<Real>(p - round_nearest(p));
         }
         const Real s2 = sin2_pi_impl<Real>(f);
-        const Real q = static_cast<Real>(n2m1[k]);
-        const Real n2 = static_cast<Real>(nn[k] * nn[k]);
-        const Real A = Real(4) * ci2 * (q + ci2);
-        const Real Bs = q * q;
-        const Real dpf = q * ((q + Real(2)) * ci2 - Real(1)) / n2;
-        const Real Bp = dpf * dpf;
+        const optics::AiryTerms<Real> t =
+            optics::airy_terms<Real>(ci2, static_cast<Real>(n2m1[k]), static_cast<Real>(nn[k] * nn[k]));
         Real rs, ts, rp, tp;
-        airy_quotients(A, Bs * s2, rs, ts);
-        airy_quotients(A, Bp * s2, rp, tp);
+        airy_quotients(t.A, t.Bs * s2, rs, ts);
+        airy_quotients(t.A, t.Bp * s2, rp, tp);
         store<Real, Polarised>(k, rs, rp, ts, tp, o0, o1, o2, o3);
     }
 }
@@ -315,7 +309,7 @@ void incoherent(const FilmNodes& nd, Real cos_i, Real* o0, Real* o1, Real* o2, R
     const size_t N = nd.size();
     optics::FilmRT<Real> rt{};
     for (size_t k = 0; k < N; ++k) {
-        if (k == 0 || !nd.constant_ior) rt = optics::thin_film_incoherent<Real>(cos_i, static_cast<Real>(nd.n[k]));
+        if (k == 0 || !nd.constant_ior()) rt = optics::thin_film_incoherent<Real>(cos_i, static_cast<Real>(nd.n[k]));
         if constexpr (Polarised) {
             o0[k] = rt.Rs;
             o1[k] = rt.Rp;
@@ -355,7 +349,7 @@ void kernel(const FilmNodes& nd, double d, Real cos_i, Real* o0, Real* o1, Real*
         }
         return;
     }
-    if (!nd.constant_ior) {
+    if (nd.kind == optics::FilmModel::Kind::DispersiveIndex) {
         // Double needs the compensated phase only when the phase is large: below 16 fringes
         // a few double roundings of x stay below ~1e-14 fringe, i.e. ≲ 1e-13 in R even near
         // grazing incidence (where dR/dx is amplified by B/A).
@@ -379,14 +373,14 @@ void kernel(const FilmNodes& nd, double d, Real cos_i, Real* o0, Real* o1, Real*
         }
         return;
     }
+    // Constant index: the Airy terms and the optical path once per hit.
     const double n = nd.n[0];
-    const HitTerms<Real> h = hit_terms<Real>(cos_i, nd.n2m1[0], n);
+    const HitTerms<Real> h = hit_terms<Real>(cos_i, n);
     DD P;
     if constexpr (std::is_same_v<Real, double>) {
-        P = optics::dd_mul(optics::fringes_per_nm_dd(cos_i, n), d);
+        P = optics::dd_mul(optics::optical_path_per_nm_dd(cos_i, n), d);
     } else {
-        const double cd = static_cast<double>(cos_i);
-        P = {2.0 * std::sqrt(nd.n2m1[0] + cd * cd) * d, 0.0};
+        P = {optics::optical_path_per_nm(static_cast<double>(cos_i), n) * d, 0.0};
     }
     // Beyond |phase| ≈ 10¹⁵ fringes the magic-constant rounding would not be exact: such films
     // (d ≫ 1 m) are far outside the domain; take the incoherent limit there.

@@ -32,24 +32,27 @@
 #include <span>
 #include <vector>
 
-#include "optics/ior.h"
+#include "optics/film_model.h"
 
 namespace plateau::spectral {
 
-/// Per-node tables of a node set, structure of arrays. Build once per scheme.
+/// Per-node tables of a node set for one film model, structure of arrays. Build once per scheme.
 struct FilmNodes {
     std::vector<double> lambda_nm;
     std::vector<double> inv_lambda_hi, inv_lambda_lo;  ///< 1/λ (nm⁻¹) as a double-double
     std::vector<double> n;                             ///< film index at each node
     std::vector<double> n2m1;                          ///< (n − 1)(n + 1) at each node
-    bool constant_ior = true;                          ///< every n equal (per-hit Fresnel terms)
+    /// How the kernel evaluates these nodes: ConstantIndex when every n is equal (the Fresnel
+    /// terms once per hit), DispersiveIndex otherwise (per node).
+    optics::FilmModel::Kind kind = optics::FilmModel::Kind::ConstantIndex;
+    bool constant_ior() const { return kind == optics::FilmModel::Kind::ConstantIndex; }
     /// Nodes in arithmetic progression of wavenumber: 1/λ_k = sigma0 + k·dsigma (nm⁻¹).
     bool even_wavenumber = false;
     double sigma0_per_nm = 0, dsigma_per_nm = 0;
 
     size_t size() const { return lambda_nm.size(); }
-    /// Tables for nodes λ_k and an index model.
-    static FilmNodes make(std::span<const double> lambda_nm, const optics::IorModel& ior);
+    /// Tables for nodes λ_k and a film model.
+    static FilmNodes make(std::span<const double> lambda_nm, const optics::FilmModel& film);
     /// Tables for nodes with explicit per-node indices.
     static FilmNodes make(std::span<const double> lambda_nm, std::span<const double> n);
     /// The subset at the given node indices (e.g. a hero-wavelength draw), into `out`

@@ -76,7 +76,7 @@ public:
     explicit IncoherentScheme(const SchemeOptions& o) : PerFilmScheme(o), m_ref(o) {
         // A dispersive index: the 1 nm integrals of the incoherent Rs, Rp tabulated over cos θi
         // (4097 knots, linear; the incoherent limit has no thickness dependence).
-        if (!m_ref.nodes.constant_ior)
+        if (!m_ref.nodes.constant_ior())
             for (int j = 0; j < kCos; ++j)
                 m_table.push_back(exact_sp(m_ref, 0.0, double(j) / (kCos - 1), {0.0, false}));
     }
@@ -140,10 +140,9 @@ protected:
         for (int c = 0; c < 3; ++c) {
             if (m_constant && c > 0) break;
             const double n = m_n[c];
-            const double cos_t = optics::cos_refracted(cos_i, n);
-            const double rs = (cos_i - n * cos_t) / (cos_i + n * cos_t), rp = (n * cos_i - cos_t) / (n * cos_i + cos_t);
-            const double u = incoherent ? 0.0 : 2.0 * n * cos_t * d;
-            const double qs = rs * rs, qp = rp * rp;
+            const auto r = optics::fresnel_amplitudes(cos_i, n);
+            const double u = incoherent ? 0.0 : optics::optical_path_per_nm(cos_i, n) * d;
+            const double qs = r.r_s * r.r_s, qp = r.r_p * r.r_p;
             double ss[3] = {0, 0, 0}, sp[3] = {0, 0, 0};
             if (u > 0) {
                 // Σ q^m C(m u) for s and p together: one table look-up per term.
@@ -318,7 +317,7 @@ struct LutTable {
     std::vector<float> cells;        ///< [j][i][6]: Rs X,Y,Z, Rp X,Y,Z
     std::vector<double> incoherent;  ///< [j][6]
     LutTable(const SchemeOptions& o, LutSpec s) : spec(s) {
-        n0 = o.ior(550.0);
+        n0 = optics::FilmModel(o.ior).table_index();
         nu = static_cast<size_t>(std::llround(s.u_max_nm / s.du_nm)) + 1;
         const size_t nc = static_cast<size_t>(s.n_cos);
         cells.assign(nc * nu * 6, 0.0f);
@@ -328,7 +327,7 @@ struct LutTable {
         tbb::this_task_arena::isolate([&] {
             tbb::parallel_for(size_t(0), nc, [&](size_t j) {
                 const double ci = static_cast<double>(j) / static_cast<double>(nc - 1);
-                const double path = 2.0 * n0 * optics::cos_refracted(ci, n0);  // u per nm of thickness
+                const double path = optics::optical_path_per_nm(ci, n0);  // u per nm of thickness
                 for (size_t i = 0; i < nu; ++i) {
                     const double d = path > 0 ? static_cast<double>(i) * s.du_nm / path : 0.0;
                     const FilmColourSP c = exact_sp(ref, d, ci, {});
@@ -361,7 +360,7 @@ public:
         const LutTable& L = *m_table;
         cos_i = std::clamp(cos_i, 0.0, 1.0);
         d = std::max(d, 0.0);
-        const double u = 2.0 * L.n0 * optics::cos_refracted(cos_i, L.n0) * d;
+        const double u = optics::optical_path_per_nm(cos_i, L.n0) * d;
         const double cj = cos_i * (L.spec.n_cos - 1);
         size_t j = std::min(static_cast<size_t>(cj), static_cast<size_t>(L.spec.n_cos - 2));
         const double tc = cj - static_cast<double>(j);

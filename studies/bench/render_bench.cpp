@@ -48,8 +48,8 @@ void BM_Render(benchmark::State& state, const std::string& preset, const std::st
 }
 
 #define PLATEAU_RENDER_BENCH(preset, scheme, tag)                                                           \
-    BENCHMARK_CAPTURE(BM_Render, preset##_##tag, std::string(#preset), std::string(scheme), false)           \
-        ->Unit(benchmark::kMillisecond);                                                                     \
+    BENCHMARK_CAPTURE(BM_Render, preset##_##tag, std::string(#preset), std::string(scheme), false)          \
+        ->Unit(benchmark::kMillisecond);                                                                    \
     BENCHMARK_CAPTURE(BM_Render, preset##_##tag##_tracked, std::string(#preset), std::string(scheme), true) \
         ->Unit(benchmark::kMillisecond)
 

@@ -91,7 +91,7 @@ TEST(FilmKernel, DispersiveIndexUsesEachNodesIndex) {
     const auto l = nodes_1nm();
     const auto ior = optics::IorModel::water();
     const FilmNodes nodes = FilmNodes::make(l, ior);
-    EXPECT_FALSE(nodes.constant_ior);
+    EXPECT_FALSE(nodes.constant_ior());
     std::vector<double> rs(l.size()), rp(l.size()), ts(l.size()), tp(l.size());
     film_kernel_sp<double>(nodes, 777.0, 0.6, {rs.data(), rp.data(), ts.data(), tp.data()});
     for (size_t k = 0; k < l.size(); k += 20) {
