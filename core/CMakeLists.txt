@@ -39,6 +39,7 @@ add_library(plateau_core STATIC
   colour/colorimetry.cpp
   colour/delta_e.cpp
   spectral/film_kernel.cpp
+  spectral/film_stack.cpp
   spectral/path_schemes.cpp
   spectral/per_film_schemes.cpp
   spectral/adaptive.cpp

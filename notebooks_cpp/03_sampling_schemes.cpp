@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     nb.expect_near("largest |Y_T - 1| of a zero-thickness film, deterministic schemes", worst_T, 0, 1e-6);
     nb.expect_near("Y_T of a zero-thickness film, hero8:16", hero_T, 1, 0.01);
     const auto rgb2 = spectral::make_scheme("rgb2", options);
-    const auto* rgb2_path = dynamic_cast<const spectral::SpectralPathScheme*>(rgb2.get());
+    const auto* rgb2_path = spectral::as_spectral_path(*rgb2);
     nb.expect_true("rgb2's nodes are the paper's 650, 610, 550, 510, 470, 430 nm",
                    rgb2_path && rgb2_path->nodes_nm() == std::vector<double>{650, 610, 550, 510, 470, 430});
 

@@ -18,15 +18,12 @@
 #include <vector>
 
 #include "colour/cie.h"
+#include "spectral/light_mix.h"
 
 namespace plateau::render {
 
 /// What a ray sees: up to three emitter classes with weights (radiance scale factors).
-struct EnvSample {
-    std::array<std::uint16_t, 3> emitter{0, 0, 0};
-    std::array<float, 3> weight{0, 0, 0};
-    int count = 0;
-};
+using EnvSample = spectral::LightMix;
 
 /// One emitter class: a name and its spectral radiance (1 nm, 360–830 nm).
 struct Emitter {

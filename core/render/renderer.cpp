@@ -15,7 +15,7 @@
 #include "common/error.h"
 #include "common/random.h"
 #include "render/progress.h"
-#include "spectral/film_kernel.h"
+#include "spectral/film_stack.h"
 
 namespace plateau::render {
 
@@ -31,155 +31,37 @@ namespace {
 // Per-pixel random numbers: a stateless hash of (seed, pixel, sample).
 std::uint64_t mix64(std::uint64_t z) { return splitmix64(z); }
 
-/// Everything precomputed once per render.
-struct Setup {
-    const spectral::SpectralPathScheme* path = nullptr;
-    const spectral::PerFilmScheme* per_film = nullptr;
-    bool stochastic = false;
-    size_t N = 0;                        // nodes of the table (fixed schemes: per evaluation too)
-    std::vector<float> wx, wy, wz;       // weights per node
-    std::vector<float> table;            // emitter × node: E(λ_k)/S(λ_k)
-    std::vector<float> s_at_node;        // S(λ_k), to output absolute spectral radiance
-    std::vector<colour::RGB> class_rgb;  // per-film: white-balanced RGB per emitter
-    std::vector<colour::XYZ> class_xyz;  // what a miss sees through the scheme, per emitter
-    double scale = 1;                    // K_S / K_D65: scheme units → environment units
-    spectral::KernelSettings kernel;
-    size_t classes = 0;
-};
-
 struct Scratch {
-    std::vector<float> R, T, Rs, Rp, Ts, Tp, tau, tau_s, tau_p, L, E;
-    std::vector<float> wx, wy, wz, table;  // gathered (stochastic schemes)
-    std::vector<std::uint32_t> idx;
-    spectral::FilmNodes sub;
+    std::unique_ptr<spectral::FilmStack> stack;  // this thread's accumulator
     std::vector<SurfaceHit> hits;
     double first_thickness_nm = 0;  // of hits.front(), for the thickness AOV
-    void size(size_t n) {
-        for (auto* v : {&R, &T, &Rs, &Rp, &Ts, &Tp, &tau, &tau_s, &tau_p, &L, &E})
-            if (v->size() < n) v->resize(n);
-    }
 };
 
 struct Counters {
     std::atomic<long long> hits{0}, early{0};
 };
 
-/// Env radiance at the nodes for one lookup: E[k] = Σ_j w_j table[class_j][k].
-void env_nodes(const EnvSample& e, const float* table, size_t N, float* E) {
-    const float w0 = e.weight[0];
-    const float* t0 = table + e.emitter[0] * N;
-    if (e.count == 1) {
-        for (size_t k = 0; k < N; ++k) E[k] = w0 * t0[k];
-        return;
-    }
-    for (size_t k = 0; k < N; ++k) E[k] = 0;
-    for (int j = 0; j < e.count; ++j) {
-        const float w = e.weight[j];
-        const float* t = table + e.emitter[j] * N;
-        for (size_t k = 0; k < N; ++k) E[k] += w * t[k];
-    }
+/// How a render composes films: the scheme's accumulator lit by the environment's emitters,
+/// with the render's polarisation mode and shortcuts.
+std::unique_ptr<spectral::FilmStack> make_render_stack(const spectral::Scheme& scheme, const Environment& env,
+                                                       const RenderSettings& rs) {
+    spectral::StackSettings st;
+    st.polarisation = rs.polarisation_tracked ? spectral::Polarisation::Tracked : spectral::Polarisation::Averaged;
+    st.precision = spectral::Precision::Float;
+    st.single_polarisation = rs.shortcuts.single_polarisation;
+    st.recurrence = rs.shortcuts.recurrence;
+    st.throughput_cutoff = rs.shortcuts.early_termination ? rs.throughput_cutoff : 0.0;
+    std::vector<colour::TabulatedSpectrum> emitters;
+    for (const auto& e : env.emitters()) emitters.push_back(e.radiance);
+    return scheme.film_stack(st, emitters);
 }
 
-struct PixelOut {
-    double xyz[3] = {0, 0, 0};
-};
-
-/// One camera ray through the films, spectral-path family.
-void trace_path(const Setup& S, const FilmScene& scene, const RenderSettings& rs, Scratch& s, const V3d& o,
-                const V3d& d, std::uint64_t stream, PixelOut& out, float* spectral_out, Counters& counters) {
-    const spectral::FilmNodes* nodes = &S.path->nodes();
-    const float *wx = S.wx.data(), *wy = S.wy.data(), *wz = S.wz.data(), *table = S.table.data();
-    size_t N = S.N;
-    double factor = 1.0;
-    if (S.stochastic) {
-        factor = S.path->draw_nodes(stream, s.idx);
-        S.path->nodes().gather(s.idx, s.sub);
-        nodes = &s.sub;
-        N = s.idx.size();
-        s.wx.resize(N), s.wy.resize(N), s.wz.resize(N), s.table.resize(S.classes * N);
-        for (size_t k = 0; k < N; ++k) {
-            s.wx[k] = S.wx[s.idx[k]], s.wy[k] = S.wy[s.idx[k]], s.wz[k] = S.wz[s.idx[k]];
-            for (size_t c = 0; c < S.classes; ++c) s.table[c * N + k] = S.table[c * S.N + s.idx[k]];
-        }
-        wx = s.wx.data(), wy = s.wy.data(), wz = s.wz.data(), table = s.table.data();
-    }
-    s.size(N);
-    float *tau = s.tau.data(), *ts = s.tau_s.data(), *tp = s.tau_p.data(), *L = s.L.data(), *E = s.E.data();
-    const bool tracked = rs.polarisation_tracked;
-    const bool both = tracked || !rs.shortcuts.single_polarisation;
-    for (size_t k = 0; k < N; ++k) tau[k] = ts[k] = tp[k] = 1.0f, L[k] = 0.0f;
-    V3d last = o;
-    for (const SurfaceHit& h : s.hits) {
-        V3d n = h.normal;
-        double dn = d.dot(n);
-        if (dn > 0) n = -n, dn = -dn;
-        const float cos_i = static_cast<float>(std::min(1.0, -dn));
-        const double thick = scene.thickness_nm(h.film, h.position);
-        if (&h == &s.hits.front()) s.first_thickness_nm = thick;
-        const V3d r = d - n * (2.0 * dn);
-        env_nodes(scene.environment->lookup(h.position, r), table, N, E);
-        float maxtau = 0;
-        if (!both) {
-            float *R = s.R.data(), *T = s.T.data();
-            spectral::film_kernel<float>(*nodes, thick, cos_i, R, T, S.kernel);
-            for (size_t k = 0; k < N; ++k) {
-                L[k] += tau[k] * R[k] * E[k];
-                tau[k] *= T[k];
-                maxtau = std::max(maxtau, tau[k]);
-            }
-        } else {
-            spectral::FilmRTArrays<float> a{s.Rs.data(), s.Rp.data(), s.Ts.data(), s.Tp.data()};
-            spectral::film_kernel_sp<float>(*nodes, thick, cos_i, a, S.kernel);
-            if (tracked) {
-                for (size_t k = 0; k < N; ++k) {
-                    L[k] += 0.5f * (ts[k] * a.Rs[k] + tp[k] * a.Rp[k]) * E[k];
-                    ts[k] *= a.Ts[k];
-                    tp[k] *= a.Tp[k];
-                    maxtau = std::max(maxtau, std::max(ts[k], tp[k]));
-                }
-            } else {
-                for (size_t k = 0; k < N; ++k) {
-                    L[k] += tau[k] * 0.5f * (a.Rs[k] + a.Rp[k]) * E[k];
-                    tau[k] *= 0.5f * (a.Ts[k] + a.Tp[k]);
-                    maxtau = std::max(maxtau, tau[k]);
-                }
-            }
-        }
-        counters.hits.fetch_add(1, std::memory_order_relaxed);
-        last = h.position;
-        if (rs.shortcuts.early_termination && maxtau < rs.throughput_cutoff) {
-            counters.early.fetch_add(1, std::memory_order_relaxed);
-            maxtau = 0;
-            for (size_t k = 0; k < N; ++k) tau[k] = ts[k] = tp[k] = 0;
-            break;
-        }
-    }
-    env_nodes(scene.environment->lookup(last, d), table, N, E);
-    double X = 0, Y = 0, Z = 0;
-    for (size_t k = 0; k < N; ++k) {
-        const float t = tracked ? 0.5f * (ts[k] + tp[k]) : tau[k];
-        L[k] += t * E[k];
-        X += double(wx[k]) * L[k];
-        Y += double(wy[k]) * L[k];
-        Z += double(wz[k]) * L[k];
-    }
-    out.xyz[0] += factor * S.scale * X;
-    out.xyz[1] += factor * S.scale * Y;
-    out.xyz[2] += factor * S.scale * Z;
-    if (spectral_out)
-        for (size_t k = 0; k < N; ++k) spectral_out[k] += L[k] * S.s_at_node[k];
-}
-
-/// One camera ray through the films, per-film family (RGB compositing).
-void trace_rgb(const Setup& S, const FilmScene& scene, const RenderSettings& rs, Scratch& s, const V3d& o, const V3d& d,
-               PixelOut& out, Counters& counters) {
-    colour::RGB tau(1, 1, 1), ts(1, 1, 1), tp(1, 1, 1), L(0, 0, 0);
-    const bool tracked = rs.polarisation_tracked;
-    const auto env_rgb = [&](const EnvSample& e) {
-        colour::RGB c(0, 0, 0);
-        for (int j = 0; j < e.count; ++j) c += S.class_rgb[e.emitter[j]] * double(e.weight[j]);
-        return c;
-    };
+/// One camera ray through its films, front to back: each film reflects what the environment
+/// shows in its mirror direction and filters what lies behind it; the background last.
+void trace(const FilmScene& scene, Scratch& s, const V3d& o, const V3d& d, std::uint64_t stream, colour::XYZ& sum,
+           float* spectral_out, Counters& counters) {
+    spectral::FilmStack& stack = *s.stack;
+    stack.begin(stream);
     V3d last = o;
     for (const SurfaceHit& h : s.hits) {
         V3d n = h.normal;
@@ -188,95 +70,16 @@ void trace_rgb(const Setup& S, const FilmScene& scene, const RenderSettings& rs,
         const double cos_i = std::min(1.0, -dn);
         const double thick = scene.thickness_nm(h.film, h.position);
         if (&h == &s.hits.front()) s.first_thickness_nm = thick;
-        const colour::RGB E = env_rgb(scene.environment->lookup(h.position, d - n * (2.0 * dn)));
-        double maxtau = 0;
-        if (tracked) {
-            const auto f = S.per_film->film_rgb_sp(thick, cos_i);
-            for (int c = 0; c < 3; ++c) {
-                L[c] += 0.5 * (ts[c] * f.s.R[c] + tp[c] * f.p.R[c]) * E[c];
-                ts[c] *= f.s.T[c];
-                tp[c] *= f.p.T[c];
-                maxtau = std::max({maxtau, ts[c], tp[c]});
-            }
-        } else {
-            const auto f = S.per_film->film_rgb(thick, cos_i);
-            for (int c = 0; c < 3; ++c) {
-                L[c] += tau[c] * f.R[c] * E[c];
-                tau[c] *= f.T[c];
-                maxtau = std::max(maxtau, tau[c]);
-            }
-        }
+        const bool going = stack.add_film(thick, cos_i, scene.environment->lookup(h.position, d - n * (2.0 * dn)));
         counters.hits.fetch_add(1, std::memory_order_relaxed);
         last = h.position;
-        if (rs.shortcuts.early_termination && maxtau < rs.throughput_cutoff) {
+        if (!going) {
             counters.early.fetch_add(1, std::memory_order_relaxed);
-            tau = ts = tp = colour::RGB(0, 0, 0);
             break;
         }
     }
-    const colour::RGB E = env_rgb(scene.environment->lookup(last, d));
-    for (int c = 0; c < 3; ++c) L[c] += (tracked ? 0.5 * (ts[c] + tp[c]) : tau[c]) * E[c];
-    const colour::XYZ xyz = S.per_film->from_rgb(L) * S.scale;
-    out.xyz[0] += xyz.x, out.xyz[1] += xyz.y, out.xyz[2] += xyz.z;
-}
-
-Setup make_setup(const spectral::Scheme& scheme, const Environment& env, const RenderSettings& rs) {
-    Setup S;
-    const auto& opt = scheme.options();
-    const colour::Colorimeter ref_s(opt.observer, opt.illuminant);
-    const colour::Colorimeter ref_d65(opt.observer, colour::Illuminant::D65());
-    S.scale = ref_s.normalisation() / ref_d65.normalisation();
-    S.kernel = scheme.kernel_settings();
-    S.kernel.recurrence = S.kernel.recurrence && rs.shortcuts.recurrence;
-    S.classes = env.emitters().size();
-    S.class_xyz.resize(S.classes);
-    if (S.classes > 65535) throw Error("environment has too many emitter classes");
-    // Every emitter as white-balanced linear sRGB of the scheme's illuminant (XYZ in scheme units,
-    // a perfect white = (1, 1, 1)): what RGB-scheme nodes and per-film schemes see of a light.
-    std::vector<colour::RGB> emitter_rgb;
-    {
-        const auto& cmf = colour::Cmfs::get(opt.observer);
-        const colour::RGB white_rgb = colour::XYZ_to_linear_sRGB(ref_s.white());
-        for (size_t c = 0; c < S.classes; ++c) {
-            colour::XYZ x(0, 0, 0);
-            for (double l = 360; l <= 830; l += 1) x += cmf(l) * env.emitters()[c].radiance(l);
-            emitter_rgb.push_back(spectral::white_balanced_rgb(x / ref_s.normalisation(), white_rgb));
-        }
-    }
-    if ((S.path = dynamic_cast<const spectral::SpectralPathScheme*>(&scheme))) {
-        S.stochastic = S.path->stochastic();
-        S.N = S.path->node_count();
-        const auto& lam = S.path->nodes_nm();
-        const auto& w = S.path->weights();
-        S.wx.resize(S.N), S.wy.resize(S.N), S.wz.resize(S.N), S.s_at_node.resize(S.N);
-        S.table.resize(S.classes * S.N);
-        // RGB schemes see each light as its white-balanced RGB (the paper's RGB lights).
-        for (size_t k = 0; k < S.N; ++k) {
-            S.wx[k] = float(w[k].x), S.wy[k] = float(w[k].y), S.wz[k] = float(w[k].z);
-            const double s = opt.illuminant(lam[k]);
-            if (!(s > 0))
-                throw Error("scheme " + scheme.name() + ": illuminant " + opt.illuminant.name() + " is zero at " +
-                            std::to_string(lam[k]) + " nm; the renderer carries light relative to it");
-            S.s_at_node[k] = float(s);
-            const int ch = S.path->node_channel(k);
-            for (size_t c = 0; c < S.classes; ++c)
-                S.table[c * S.N + k] =
-                    ch >= 0 ? float(emitter_rgb[c][ch]) : float(env.emitters()[c].radiance(lam[k]) / s);
-        }
-        // What a miss sees: the scheme's own integration of each emitter (the expected value
-        // for stochastic schemes), so skipping misses changes nothing but the time.
-        for (size_t c = 0; c < S.classes; ++c) {
-            colour::XYZ x(0, 0, 0);
-            for (size_t k = 0; k < S.N; ++k) x += w[k] * double(S.table[c * S.N + k]);
-            S.class_xyz[c] = x * S.scale;
-        }
-    } else if ((S.per_film = dynamic_cast<const spectral::PerFilmScheme*>(&scheme))) {
-        S.class_rgb = emitter_rgb;
-        for (size_t c = 0; c < S.classes; ++c) S.class_xyz[c] = S.per_film->from_rgb(S.class_rgb[c]) * S.scale;
-    } else {
-        throw Error("scheme " + scheme.name() + " cannot be rendered (unknown family)");
-    }
-    return S;
+    stack.finish(scene.environment->lookup(last, d), sum);
+    if (spectral_out) stack.add_spectral_radiance(spectral_out);
 }
 
 }  // namespace
@@ -290,16 +93,18 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             throw Error("output.aovs: unknown AOV '" + a + "' (known: thickness_nm, hits, depth, film_id, normal)");
     if (rs.samples_per_pixel < 1) throw Error("render.samples_per_pixel must be >= 1");
     const PinholeCamera camera(cam_settings);
-    const Setup S = make_setup(scheme, *scene.environment, rs);
-    if (rs.spectral && (!S.path || S.stochastic))
+    const auto stack = make_render_stack(scheme, *scene.environment, rs);
+    const std::span<const double> spectral_nodes = stack->spectral_nodes_nm();
+    if (rs.spectral && spectral_nodes.empty())
         throw Error("output.spectral needs a deterministic spectral-path scheme (got " + scheme.name() + ")");
+    const size_t N = spectral_nodes.size();
 
     RenderResult res;
     res.width = camera.width();
     res.height = camera.height();
     res.scheme = scheme.name();
     res.environment = scene.environment->describe();
-    res.nodes = S.path ? (S.stochastic ? S.path->nodes_per_evaluation() : S.N) : 0;
+    res.nodes = scheme.nodes_per_evaluation();
     const size_t npix = size_t(res.width) * size_t(res.height);
     res.xyz.assign(npix * 3, 0.0f);
     const auto wants = [&](const char* a) { return std::find(rs.aovs.begin(), rs.aovs.end(), a) != rs.aovs.end(); };
@@ -311,8 +116,8 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
         for (auto* v : {&a_t, &a_h, &a_d, &a_f, &a_nx, &a_ny, &a_nz}) v->assign(npix, 0.0f);
     }
     if (rs.spectral) {
-        res.spectral_lambda_nm = S.path->nodes_nm();
-        res.spectral.assign(npix * S.N, 0.0f);
+        res.spectral_lambda_nm.assign(spectral_nodes.begin(), spectral_nodes.end());
+        res.spectral.assign(npix * N, 0.0f);
     }
 
     const TileGrid grid(res.width, res.height);
@@ -327,12 +132,13 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
 
     const auto body = [&](const tbb::blocked_range<long>& range) {
         Scratch& s = scratch.local();
+        if (!s.stack) s.stack = stack->clone();
         for (long tile = range.begin(); tile != range.end(); ++tile) {
             if (tile % rs.tile_ranks != rs.tile_rank) continue;
             grid.for_each_pixel(tile, [&](size_t p) {
                 const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
-                PixelOut out;
-                float* spec = rs.spectral ? res.spectral.data() + p * S.N : nullptr;
+                colour::XYZ out(0, 0, 0);
+                float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;
                 for (int smp = 0; smp < rs.samples_per_pixel; ++smp) {
                     const std::uint64_t h = mix64(rs.seed ^ mix64(p * 0x10001ull + std::uint64_t(smp)));
                     double jx = 0.5, jy = 0.5;
@@ -352,23 +158,17 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                         }
                     }
                     if (s.hits.empty() && rs.shortcuts.skip_misses && !spec) {
-                        const EnvSample e = scene.environment->lookup(camera.origin(), d);
-                        for (int j = 0; j < e.count; ++j)
-                            for (int c = 0; c < 3; ++c)
-                                out.xyz[c] += double(e.weight[j]) * S.class_xyz[e.emitter[j]][c];
+                        s.stack->add_unfiltered(scene.environment->lookup(camera.origin(), d), out);
                         continue;
                     }
-                    if (S.path)
-                        trace_path(S, scene, rs, s, camera.origin(), d, h, out, spec, counters);
-                    else
-                        trace_rgb(S, scene, rs, s, camera.origin(), d, out, counters);
+                    trace(scene, s, camera.origin(), d, h, out, spec, counters);
                     // The tracer evaluated the first film's thickness already: no second noise lookup.
                     if (aov_sample && !s.hits.empty()) a_t[p] = float(s.first_thickness_nm);
                 }
                 const double inv = 1.0 / rs.samples_per_pixel;
-                for (int c = 0; c < 3; ++c) res.xyz[3 * p + c] = float(out.xyz[c] * inv);
+                for (int c = 0; c < 3; ++c) res.xyz[3 * p + c] = float(out[c] * inv);
                 if (spec && rs.samples_per_pixel > 1)
-                    for (size_t k = 0; k < S.N; ++k) spec[k] *= float(inv);
+                    for (size_t k = 0; k < N; ++k) spec[k] *= float(inv);
             });
             progress.advance();
         }

@@ -13,6 +13,8 @@
 #include "common/error.h"
 #include "geometry/cluster.h"
 #include "optics/thin_film.h"
+#include "spectral/film_stack.h"
+#include "spectral/hero.h"
 #include "thickness/thickness_field.h"
 
 namespace plateau::render {
@@ -135,7 +137,16 @@ std::vector<colour::XYZ> reflected_xyz(const spectral::Scheme& scheme, std::span
                                        std::span<const double> cos_i) {
     PLATEAU_CHECK(d.size() == cos_i.size());
     std::vector<colour::XYZ> out(d.size());
-    parallel_over(d.size(), [&](size_t i) { out[i] = scheme.film(d[i], cos_i[i]).R; });
+    // The scheme's accumulator lit by its white: one film per vertex, seen from the viewpoint.
+    const auto prototype = scheme.film_stack(spectral::StackSettings{});
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, d.size(), 512), [&](const tbb::blocked_range<size_t>& r) {
+        const auto stack = prototype->clone();
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+            stack->begin(spectral::stream_for(d[i], cos_i[i]));
+            stack->add_film(d[i], cos_i[i]);
+            out[i] = stack->finish().R;
+        }
+    });
     return out;
 }
 

@@ -27,6 +27,10 @@ public:
     /// The scheme used for this evaluation.
     const Scheme& choose(double thickness_nm, double cos_i) const;
     double tolerance() const { return m_tol; }
+    double nodes_for(double thickness_nm, double cos_i) const override {
+        return static_cast<double>(choose(thickness_nm, cos_i).node_count());
+    }
+    std::optional<double> dE00_bound() const override { return m_tol; }
 
     struct Calibration;
 

@@ -13,6 +13,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,6 +37,9 @@ struct SchemeOptions {
 };
 
 enum class Family { SpectralPath, PerFilm };
+
+class FilmStack;       // spectral/film_stack.h
+struct StackSettings;  // spectral/film_stack.h
 
 /// Reflected and transmitted colour of one film, unpolarised light.
 struct FilmColour {
@@ -61,6 +66,21 @@ public:
     virtual FilmColour film(double thickness_nm, double cos_i) const = 0;
     /// The same for s and p separately (for polarisation tracked through a stack of films).
     virtual FilmColourSP film_sp(double thickness_nm, double cos_i) const = 0;
+    /// The accumulator that composes a stack of films with this scheme (spectral/film_stack.h),
+    /// lit by `emitters` (spectral radiance; a D65 emitter of scale 1 has Y = 1) or, without
+    /// them, by the scheme's white. One per thread (FilmStack::clone).
+    virtual std::unique_ptr<FilmStack> film_stack(const StackSettings& settings,
+                                                  std::span<const colour::TabulatedSpectrum> emitters = {}) const = 0;
+    /// Wavelength nodes evaluated per film (node_count() unless stochastic; 0 for per-film schemes).
+    virtual size_t nodes_per_evaluation() const { return node_count(); }
+    /// The nodes film(d, cos θi) evaluates: nodes_per_evaluation(), except for schemes that choose
+    /// their nodes per evaluation (adaptive:TOL).
+    virtual double nodes_for(double thickness_nm, double cos_i) const {
+        (void)thickness_nm, (void)cos_i;
+        return static_cast<double>(nodes_per_evaluation());
+    }
+    /// The ΔE00 bound against `full` a scheme promises per film, if it promises one (adaptive:TOL).
+    virtual std::optional<double> dE00_bound() const { return std::nullopt; }
     const SchemeOptions& options() const { return m_options; }
     /// Kernel settings derived from the options (incoherent threshold).
     KernelSettings kernel_settings() const { return {m_options.incoherent_above_nm, true}; }
@@ -80,10 +100,12 @@ protected:
 /// over the whole table).
 class SpectralPathScheme : public Scheme {
 public:
-    Family family() const override { return Family::SpectralPath; }
+    Family family() const final { return Family::SpectralPath; }
     size_t node_count() const override { return m_nodes.size(); }
     FilmColour film(double thickness_nm, double cos_i) const override;
     FilmColourSP film_sp(double thickness_nm, double cos_i) const override;
+    std::unique_ptr<FilmStack> film_stack(const StackSettings& settings,
+                                          std::span<const colour::TabulatedSpectrum> emitters = {}) const final;
     /// film() through the float kernel and float weights (what a renderer does per hit).
     FilmColour film_float(double thickness_nm, double cos_i) const;
 
@@ -96,8 +118,6 @@ public:
 
     /// True when each evaluation uses a random subset of the node table.
     virtual bool stochastic() const { return false; }
-    /// Nodes evaluated per evaluation (node_count() unless stochastic).
-    virtual size_t nodes_per_evaluation() const { return m_nodes.size(); }
     /// The node indices of one evaluation for random stream `stream`, and the factor their
     /// weights take. Deterministic schemes return every index and 1.
     virtual double draw_nodes(std::uint64_t stream, std::vector<std::uint32_t>& indices) const;
@@ -131,8 +151,10 @@ struct FilmRGBSP {
 /// approximation), and films are composited in RGB.
 class PerFilmScheme : public Scheme {
 public:
-    Family family() const override { return Family::PerFilm; }
+    Family family() const final { return Family::PerFilm; }
     size_t node_count() const override { return 0; }
+    std::unique_ptr<FilmStack> film_stack(const StackSettings& settings,
+                                          std::span<const colour::TabulatedSpectrum> emitters = {}) const final;
     FilmColour film(double thickness_nm, double cos_i) const override { return film_sp(thickness_nm, cos_i).mean(); }
     /// Unpolarised RGB factors (white-balanced linear sRGB).
     FilmRGB film_rgb(double thickness_nm, double cos_i) const { return to_rgb(film(thickness_nm, cos_i)); }
@@ -149,6 +171,16 @@ protected:
     colour::XYZ m_white;
     colour::RGB m_white_rgb;
 };
+
+/// The scheme's nodes and weights when it is a spectral-path scheme (by its family), else nullptr.
+inline const SpectralPathScheme* as_spectral_path(const Scheme& s) {
+    return s.family() == Family::SpectralPath ? static_cast<const SpectralPathScheme*>(&s) : nullptr;
+}
+
+/// The scheme's RGB factors when it is a per-film scheme (by its family), else nullptr.
+inline const PerFilmScheme* as_per_film(const Scheme& s) {
+    return s.family() == Family::PerFilm ? static_cast<const PerFilmScheme*>(&s) : nullptr;
+}
 
 /// White-balanced RGB conversions for a reference white.
 colour::RGB white_balanced_rgb(const colour::XYZ& xyz, const colour::RGB& white_rgb);

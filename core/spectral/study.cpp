@@ -1,5 +1,6 @@
 #include "spectral/study.h"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -13,19 +14,10 @@
 #include "common/error.h"
 #include "common/parse.h"
 #include "common/random.h"
-#include "spectral/adaptive.h"
 
 namespace plateau::spectral {
 
-using colour::RGB;
 using colour::XYZ;
-
-Polarisation parse_polarisation(std::string_view t, std::string_view what) {
-    if (t == "averaged") return Polarisation::Averaged;
-    if (t == "tracked") return Polarisation::Tracked;
-    throw Error(std::string(what) + ": '" + std::string(t) + "': expected 'averaged' or 'tracked'");
-}
-std::string to_string(Polarisation p) { return p == Polarisation::Averaged ? "averaged" : "tracked"; }
 
 const std::vector<Band>& study_bands() {
     static const std::vector<Band> b = {
@@ -76,79 +68,18 @@ void stack_thicknesses(const StudyConfig& c, size_t index, double d, std::vector
     }
 }
 
-/// Evaluates one grid point through the stack with a scheme.
-FilmColour evaluate(const Scheme& scheme, const StudyConfig& c, const std::vector<double>& films, double ci,
-                    std::uint64_t stream) {
-    const bool tracked = c.polarisation == Polarisation::Tracked;
-    if (films.size() == 1 && !tracked) return scheme.film(films[0], ci);
-    if (const auto* sp = dynamic_cast<const SpectralPathScheme*>(&scheme)) {
-        thread_local std::vector<std::uint32_t> idx;
-        thread_local FilmNodes sub;
-        thread_local std::vector<double> rs, rp, ts, tp, Ls, Lp, taus, taup;
-        const double f = sp->draw_nodes(stream, idx);
-        const FilmNodes* nodes = &sp->nodes();
-        if (sp->stochastic()) {
-            sp->nodes().gather(idx, sub);
-            nodes = &sub;
-        }
-        const size_t N = nodes->size();
-        for (auto* v : {&rs, &rp, &ts, &tp}) v->resize(N);
-        Ls.assign(N, 0);
-        Lp.assign(N, 0);
-        taus.assign(N, 1);
-        taup.assign(N, 1);
-        const KernelSettings st = scheme.kernel_settings();
-        for (double d : films) {
-            film_kernel_sp<double>(*nodes, d, ci, {rs.data(), rp.data(), ts.data(), tp.data()}, st);
-            if (tracked) {
-                for (size_t k = 0; k < N; ++k) {
-                    Ls[k] += taus[k] * rs[k];
-                    Lp[k] += taup[k] * rp[k];
-                    taus[k] *= ts[k];
-                    taup[k] *= tp[k];
-                }
-            } else {
-                for (size_t k = 0; k < N; ++k) {
-                    Ls[k] += taus[k] * 0.5 * (rs[k] + rp[k]);
-                    taus[k] *= 0.5 * (ts[k] + tp[k]);
-                }
-            }
-        }
-        FilmColour out;
-        const auto& w = sp->weights();
-        for (size_t k = 0; k < N; ++k) {
-            const XYZ wk = w[idx[k]] * f;
-            if (tracked) {
-                out.R += wk * (0.5 * (Ls[k] + Lp[k]));
-                out.T += wk * (0.5 * (taus[k] + taup[k]));
-            } else {
-                out.R += wk * Ls[k];
-                out.T += wk * taus[k];
-            }
-        }
-        return out;
-    }
-    const auto& pf = dynamic_cast<const PerFilmScheme&>(scheme);
-    RGB Ls(0, 0, 0), Lp(0, 0, 0), ts(1, 1, 1), tp(1, 1, 1);
-    for (double d : films) {
-        if (tracked) {
-            const FilmRGBSP f = pf.film_rgb_sp(d, ci);
-            for (int k = 0; k < 3; ++k) {
-                Ls[k] += ts[k] * f.s.R[k];
-                Lp[k] += tp[k] * f.p.R[k];
-                ts[k] *= f.s.T[k];
-                tp[k] *= f.p.T[k];
-            }
-        } else {
-            const FilmRGB f = pf.film_rgb(d, ci);
-            for (int k = 0; k < 3; ++k) {
-                Ls[k] += ts[k] * f.R[k];
-                ts[k] *= f.T[k];
-            }
-        }
-    }
-    if (tracked) return {pf.from_rgb((Ls + Lp) * 0.5), pf.from_rgb((ts + tp) * 0.5)};
-    return {pf.from_rgb(Ls), pf.from_rgb(ts)};
+/// The accumulator of the study: lit by the scheme's white, in the study's polarisation mode.
+std::unique_ptr<FilmStack> study_stack(const Scheme& scheme, const StudyConfig& c) {
+    StackSettings st;
+    st.polarisation = c.polarisation;
+    return scheme.film_stack(st);
+}
+
+/// Evaluates one grid point through the stack of films.
+FilmColour evaluate(FilmStack& stack, const std::vector<double>& films, double ci, std::uint64_t stream) {
+    stack.begin(stream);
+    for (double d : films) stack.add_film(d, ci);
+    return stack.finish();
 }
 
 struct Grid {
@@ -172,11 +103,13 @@ Grid make_grid(const StudyConfig& c) {
 
 std::vector<StudyPoint> evaluate_all(const Scheme& s, const StudyConfig& c, const Grid& g) {
     std::vector<StudyPoint> pts(g.d.size());
+    const auto prototype = study_stack(s, c);
+    tbb::enumerable_thread_specific<std::unique_ptr<FilmStack>> stacks([&] { return prototype->clone(); });
     tbb::parallel_for(size_t(0), g.d.size(), [&](size_t i) {
         pts[i].thickness_nm = g.d[i];
         pts[i].angle_deg = g.angle[i];
         if (c.parts > 1 && int(i % size_t(c.parts)) != c.part) return;
-        const FilmColour f = evaluate(s, c, g.films[i], g.ci[i], mix(i) ^ c.options.seed);
+        const FilmColour f = evaluate(*stacks.local(), g.films[i], g.ci[i], mix(i) ^ c.options.seed);
         pts[i].R = f.R;
         pts[i].T = f.T;
     });
@@ -259,13 +192,11 @@ StudyResult run_sampling_study(const StudyConfig& c) {
                     t.last_above_nm[level] = p.thickness_nm;
                 }
         }
-        if (const auto* sp = dynamic_cast<const SpectralPathScheme*>(scheme.get())) {
-            r.nodes_per_evaluation = static_cast<double>(sp->nodes_per_evaluation());
-        } else if (const auto* ad = dynamic_cast<const AdaptiveScheme*>(scheme.get())) {
-            r.tolerance = ad->tolerance();
+        r.tolerance = scheme->dE00_bound().value_or(-1.0);
+        {
             double sum = 0;
             for (size_t i = 0; i < g.d.size(); ++i)
-                for (double d : g.films[i]) sum += static_cast<double>(ad->choose(d, g.ci[i]).node_count());
+                for (double d : g.films[i]) sum += scheme->nodes_for(d, g.ci[i]);
             r.nodes_per_evaluation = sum / static_cast<double>(g.d.size() * static_cast<size_t>(c.stack));
         }
         // Timing: the same evaluations, one thread, median of the repeats. At least ~20 ms of
@@ -276,10 +207,11 @@ StudyResult run_sampling_study(const StudyConfig& c) {
         }
         const size_t n = g.d.size();
         double sink = 0;
+        const auto stack = study_stack(*scheme, c);
         const auto timed = [&](size_t passes) {
             const auto t0 = std::chrono::steady_clock::now();
             for (size_t p = 0; p < passes; ++p)
-                for (size_t i = 0; i < n; ++i) sink += evaluate(*scheme, c, g.films[i], g.ci[i], mix(i)).R.y;
+                for (size_t i = 0; i < n; ++i) sink += evaluate(*stack, g.films[i], g.ci[i], mix(i)).R.y;
             return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
         };
         const double warm = timed(1);  // warm-up pass, also sizes the repeats

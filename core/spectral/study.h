@@ -2,9 +2,10 @@
 // thickness × angle grid, optionally through a stack of K films in series, with ΔE00 summaries
 // per thickness band and angle, thresholds, and the measured time per evaluation.
 //
-// Composition through a stack (what a ray through a cluster does, docs/design.md §6, with the
-// environment a perfect white under the illuminant in every direction): walking the films front
-// to back, L += τ ⊙ R_f and τ ⊙= T_f; the reflected colour is L and the transmitted colour τ.
+// Composition through a stack is the renderer's (docs/design.md §3, §6), done by the scheme's
+// film-stack accumulator (spectral/film_stack.h) lit by the scheme's white in every direction:
+// walking the films front to back, L += τ ⊙ R_f and τ ⊙= T_f; the reflected colour is L and the
+// transmitted colour τ.
 //   * spectral-path schemes compose per node (τ, L per wavelength node; a stochastic scheme
 //     draws its nodes once per evaluation and carries them through every film);
 //   * per-film schemes compose in RGB (white-balanced linear sRGB factors of each film);
@@ -21,13 +22,10 @@
 #include <vector>
 
 #include "colour/colorimetry.h"
+#include "spectral/film_stack.h"
 #include "spectral/scheme.h"
 
 namespace plateau::spectral {
-
-enum class Polarisation { Averaged, Tracked };
-Polarisation parse_polarisation(std::string_view text, std::string_view what = "--polarisation");
-std::string to_string(Polarisation p);
 
 struct StudyPoint {
     double thickness_nm = 0, angle_deg = 0;

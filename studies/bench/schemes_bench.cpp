@@ -131,7 +131,7 @@ namespace {
 void BM_FullFilmFloat(benchmark::State& state) {
     SchemeOptions o;
     const auto s = make_scheme("full", o);
-    const auto* p = dynamic_cast<const SpectralPathScheme*>(s.get());
+    const auto* p = as_spectral_path(*s);
     Sweep sw;
     double sum = 0;
     for (auto _ : state) {

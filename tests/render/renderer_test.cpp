@@ -103,7 +103,7 @@ TEST(Renderer, KFlatFilmsEqualTheProductFormula) {
     FilmScene scene{&tracer, &sky, [&](int f, const V3d&) { return thick[f]; }};
     spectral::SchemeOptions o;
     auto full = spectral::make_scheme("full", o);
-    const auto* path = dynamic_cast<const spectral::SpectralPathScheme*>(full.get());
+    const auto* path = spectral::as_spectral_path(*full);
     const double angle = 35, ci = std::cos(angle * std::numbers::pi / 180);
     for (bool tracked : {false, true}) {
         colour::XYZ want(0, 0, 0);

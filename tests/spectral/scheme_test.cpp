@@ -29,7 +29,7 @@ TEST(Schemes, ConstantSpectrumIntegratesToTheIlluminantWhite) {
             const colour::Colorimeter ref(obs, o.illuminant);
             for (const char* spec : {"full", "uniform41", "uniform81", "uniform5", "rgb1", "rgb2", "rgbK:4"}) {
                 auto s = make_scheme(spec, o);
-                const auto* p = dynamic_cast<const SpectralPathScheme*>(s.get());
+                const auto* p = as_spectral_path(*s);
                 ASSERT_NE(p, nullptr);
                 const colour::XYZ w = weights_sum(*p);
                 EXPECT_NEAR(w.x, ref.white().x, 1e-12) << spec << " " << ill;
@@ -60,11 +60,11 @@ TEST(Schemes, FullEqualsTheReferenceIntegral) {
 TEST(Schemes, Rgb2UsesThePapersWavelengths) {
     SchemeOptions o;
     auto s = make_scheme("rgb2", o);
-    const auto* p = dynamic_cast<const SpectralPathScheme*>(s.get());
+    const auto* p = as_spectral_path(*s);
     EXPECT_EQ(p->nodes_nm(), (std::vector<double>{650, 610, 550, 510, 470, 430}));
     EXPECT_EQ(s->name(), "rgb2");
     auto c = make_scheme("rgb2:640,600,560,520,480,440", o);
-    EXPECT_EQ(dynamic_cast<const SpectralPathScheme*>(c.get())->nodes_nm()[0], 640.0);
+    EXPECT_EQ(as_spectral_path(*c)->nodes_nm()[0], 640.0);
     EXPECT_EQ(make_scheme("rgb1", o)->node_count(), 3u);
     EXPECT_EQ(make_scheme("rgbK:3", o)->node_count(), 9u);
 }
@@ -87,7 +87,7 @@ TEST(Schemes, DispersiveIndexIsEvaluatedPerNode) {
     SchemeOptions o;
     o.ior = optics::IorModel::water();
     auto s = make_scheme("uniform5", o);
-    const auto* p = dynamic_cast<const SpectralPathScheme*>(s.get());
+    const auto* p = as_spectral_path(*s);
     EXPECT_DOUBLE_EQ(p->ior_at_nodes()[0], optics::water_ior_Daimon2007(380));
     EXPECT_DOUBLE_EQ(p->ior_at_nodes()[4], optics::water_ior_Daimon2007(780));
 }

@@ -63,7 +63,7 @@ TEST(Schemes, PerFilmSchemesMapNoFilmToTheWhite) {
         EXPECT_NEAR(f.R.y, 0.0, 1e-6) << spec;
         EXPECT_NEAR(f.T.x, white.x, 1e-6) << spec;
         EXPECT_NEAR(f.T.z, white.z, 1e-6) << spec;
-        const auto rgb = dynamic_cast<const PerFilmScheme&>(*s).film_rgb(0.0, 0.9);
+        const auto rgb = as_per_film(*s)->film_rgb(0.0, 0.9);
         EXPECT_NEAR(rgb.T.x, 1.0, 1e-6) << spec;
         EXPECT_NEAR(rgb.T.y, 1.0, 1e-6) << spec;
         EXPECT_NEAR(rgb.T.z, 1.0, 1e-6) << spec;
@@ -73,7 +73,7 @@ TEST(Schemes, PerFilmSchemesMapNoFilmToTheWhite) {
 TEST(Schemes, WavenumberNodesAreEvenInWavenumber) {
     SchemeOptions o;
     const auto s = make_scheme("wavenumber64", o);
-    const auto& p = dynamic_cast<const SpectralPathScheme&>(*s);
+    const auto& p = *as_spectral_path(*s);
     EXPECT_TRUE(p.nodes().even_wavenumber);
     EXPECT_NEAR(p.nodes_nm().front(), 380.0, 1e-9);
     EXPECT_NEAR(p.nodes_nm().back(), 780.0, 1e-9);
@@ -86,7 +86,7 @@ TEST(Schemes, GaussLegendreIntegratesPolynomialsExactly) {
     SchemeOptions o;
     o.illuminant = colour::Illuminant::E();
     const auto s = make_scheme("gauss6", o);
-    const auto& p = dynamic_cast<const SpectralPathScheme&>(*s);
+    const auto& p = *as_spectral_path(*s);
     const auto& cmfs = colour::Cmfs::get(o.observer);
     double w0 = 0;
     std::vector<double> gl;
