@@ -53,6 +53,7 @@ add_library(plateau_core STATIC
   render/camera.cpp
   render/progress.cpp
   render/ray_tracer.cpp
+  render/aov.cpp
   render/renderer.cpp
   render/output.cpp
   render/scene_file.cpp

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "colour/colorimetry.h"
 #include "colour/delta_e.h"
 #include "common/error.h"
+#include "common/json_reader.h"
+#include "common/parse.h"
 
 namespace plateau::render {
 
@@ -53,18 +56,39 @@ std::vector<std::uint8_t> heat_map_rgb(const std::vector<float>& dE, double max_
     return out;
 }
 
+std::vector<std::string> parse_shortcut_list(std::string_view text, std::string_view what) {
+    std::vector<std::string> all;
+    for (const auto& sh : shortcut_table()) all.emplace_back(sh.name);
+    if (text == "all") return all;
+    if (text == "none" || text.empty()) return {};
+    std::vector<std::string> out;
+    for (const auto& item : split_list(text, what)) {
+        if (std::find(all.begin(), all.end(), item) == all.end()) {
+            std::string known;
+            for (const auto& n : all) known += (known.empty() ? "" : ", ") + n;
+            const auto [best, bd] = nearest_name(item, all);
+            throw Error(std::string(what) + ": '" + item + "': unknown shortcut" +
+                        (bd <= 3 ? " (did you mean '" + best + "'?)" : "") + "; known: " + known + ", or all, none");
+        }
+        if (std::find(out.begin(), out.end(), item) == out.end()) out.push_back(item);
+    }
+    return out;
+}
+
 namespace {
-ImageStudyEntry timed(const SceneSettings& s, const BuiltScene& b, const std::string& spec, int repeats,
-                      RenderResult& last, const RenderFunction& render) {
+
+/// `repeats` renders of the scene with `spec` and `shortcuts`; the last image and the median time.
+ImageStudyEntry timed(const SceneSettings& s, const BuiltScene& b, const spectral::Scheme& scheme, int repeats,
+                      const Shortcuts& shortcuts, RenderResult& last, const RenderFunction& render) {
     ImageStudyEntry e;
-    const auto scheme = make_scene_scheme(s, spec);
-    e.scheme = scheme->name();
+    e.scheme = scheme.name();
     RenderSettings rs = s.render;
     rs.progress = false;
     rs.aovs.clear();
     rs.spectral = false;
+    rs.shortcuts = shortcuts;
     for (int r = 0; r < repeats; ++r) {
-        last = render ? render(s.camera, b.scene(), *scheme, rs) : render_image(s.camera, b.scene(), *scheme, rs);
+        last = render ? render(s.camera, b.scene(), scheme, rs) : render_image(s.camera, b.scene(), scheme, rs);
         e.times_s.push_back(last.timings.render_s);
     }
     e.nodes = last.nodes;
@@ -73,10 +97,51 @@ ImageStudyEntry timed(const SceneSettings& s, const BuiltScene& b, const std::st
     e.median_time_s = t[t.size() / 2];
     return e;
 }
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+/// Each shortcut of `names` switched off alone, against the render `with` (the scene's shortcuts).
+/// The renders with and without it alternate, so that both see the same machine.
+void study_shortcuts(const SceneSettings& s, const BuiltScene& b, const spectral::Scheme& scheme, int repeats,
+                     const RenderResult& with, const std::vector<std::string>& names, double exposure,
+                     const RenderFunction& render, std::vector<ShortcutStudyEntry>& out) {
+    for (const auto& name : names) {
+        const auto it = std::find_if(shortcut_table().begin(), shortcut_table().end(),
+                                     [&](const ShortcutInfo& sh) { return name == sh.name; });
+        PLATEAU_CHECK(it != shortcut_table().end());
+        Shortcuts without = s.render.shortcuts;
+        without.*it->flag = false;
+        RenderResult r, again;
+        std::vector<double> t_with, t_without;
+        for (int k = 0; k < repeats; ++k) {
+            t_with.push_back(timed(s, b, scheme, 1, s.render.shortcuts, again, render).median_time_s);
+            t_without.push_back(timed(s, b, scheme, 1, without, r, render).median_time_s);
+        }
+        ShortcutStudyEntry e;
+        e.scheme = scheme.name();
+        e.shortcut = name;
+        e.time_with_s = median(t_with);
+        e.time_without_s = median(t_without);
+        e.dE00 = image_error_stats(delta_e_map(r, with, exposure));
+        for (size_t p = 0; p < with.xyz.size() / 3; ++p) {
+            bool differs = false;
+            for (int c = 0; c < 3; ++c)
+                differs = differs || std::memcmp(&with.xyz[3 * p + c], &r.xyz[3 * p + c], 4) != 0;
+            e.pixels_changed += differs;
+            e.max_abs_dY = std::max(e.max_abs_dY, std::abs(double(with.xyz[3 * p + 1]) - double(r.xyz[3 * p + 1])));
+        }
+        e.terminated_rays = with.timings.terminated_early;
+        out.push_back(std::move(e));
+    }
+}
+
 }  // namespace
 
 ImageStudy run_image_study(const SceneSettings& s, const BuiltScene& b, const std::vector<std::string>& schemes,
-                           int repeats, const RenderFunction& render) {
+                           int repeats, const RenderFunction& render, const std::vector<std::string>& shortcuts) {
     if (repeats < 1) throw Error("--repeats must be >= 1");
     ImageStudy st;
     st.scene = s.source;
@@ -84,13 +149,17 @@ ImageStudy run_image_study(const SceneSettings& s, const BuiltScene& b, const st
     st.height = s.camera.height;
     st.exposure_stops = s.output.exposure_auto ? 0.0 : s.output.exposure_stops;
     RenderResult ref;
-    st.reference = timed(s, b, "full", repeats, ref, render);
+    const auto full = make_scene_scheme(s, "full");
+    st.reference = timed(s, b, *full, repeats, s.render.shortcuts, ref, render);
     st.reference.dE00 = image_error_stats(std::vector<float>(ref.xyz.size() / 3, 0.0f));
+    study_shortcuts(s, b, *full, repeats, ref, shortcuts, st.exposure_stops, render, st.shortcuts);
     for (const auto& spec : schemes) {
         RenderResult r;
-        ImageStudyEntry e = timed(s, b, spec, repeats, r, render);
+        const auto scheme = make_scene_scheme(s, spec);
+        ImageStudyEntry e = timed(s, b, *scheme, repeats, s.render.shortcuts, r, render);
         e.dE00_map = delta_e_map(ref, r, st.exposure_stops);
         e.dE00 = image_error_stats(e.dE00_map);
+        study_shortcuts(s, b, *scheme, repeats, r, shortcuts, st.exposure_stops, render, st.shortcuts);
         st.entries.push_back(std::move(e));
     }
     return st;

@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "render/scene.h"
@@ -29,12 +30,26 @@ struct ImageStudyEntry {
     std::vector<float> dE00_map;  ///< per pixel
 };
 
+/// One shortcut on one scheme: the scene rendered with its shortcuts (as the scheme's entry was)
+/// and with all of them but this one, alternately `repeats` times each.
+struct ShortcutStudyEntry {
+    std::string scheme, shortcut;
+    double time_with_s = 0, time_without_s = 0;  ///< medians of the repeats
+    double saved_s() const { return time_without_s - time_with_s; }
+    /// Per-pixel ΔE00 that the shortcut adds: the image with it against the image without it.
+    ImageErrorStats dE00;
+    size_t pixels_changed = 0;      ///< pixels whose XYZ differ in any bit
+    double max_abs_dY = 0;          ///< largest |ΔY| of a pixel (environment units: D65 of scale 1 has Y = 1)
+    long long terminated_rays = 0;  ///< rays stopped early with the shortcut on
+};
+
 struct ImageStudy {
     std::string scene;
     int width = 0, height = 0;
     double exposure_stops = 0;
     ImageStudyEntry reference;  ///< `full` (its dE00 is 0)
     std::vector<ImageStudyEntry> entries;
+    std::vector<ShortcutStudyEntry> shortcuts;  ///< per scheme (full first), per studied shortcut
 };
 
 /// How a study renders: render_image by default; the command line passes a distributed render
@@ -42,9 +57,14 @@ struct ImageStudy {
 using RenderFunction = std::function<RenderResult(const CameraSettings&, const FilmScene&, const spectral::Scheme&,
                                                   const RenderSettings&)>;
 
-/// Renders the scene with `full` and each scheme (`repeats` times each, median time).
+/// Renders the scene with `full` and each scheme (`repeats` times each, median time), and
+/// measures each of `shortcuts` (names of shortcut_table()) on `full` and on each scheme.
 ImageStudy run_image_study(const SceneSettings& s, const BuiltScene& b, const std::vector<std::string>& schemes,
-                           int repeats, const RenderFunction& render = {});
+                           int repeats, const RenderFunction& render = {},
+                           const std::vector<std::string>& shortcuts = {});
+
+/// Parses `--shortcuts`: "all", "none" or a comma-separated list of shortcut names.
+std::vector<std::string> parse_shortcut_list(std::string_view text, std::string_view what = "--shortcuts");
 
 /// Per-pixel ΔE00 between two renders at the given exposure (see above).
 std::vector<float> delta_e_map(const RenderResult& a, const RenderResult& b, double exposure_stops);

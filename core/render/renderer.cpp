@@ -14,6 +14,7 @@
 #include "colour/colorimetry.h"
 #include "common/error.h"
 #include "common/random.h"
+#include "render/aov.h"
 #include "render/progress.h"
 #include "spectral/film_stack.h"
 
@@ -21,9 +22,17 @@ namespace plateau::render {
 
 using Imath::V3d;
 
-const std::vector<std::string>& known_aovs() {
-    static const std::vector<std::string> k = {"thickness_nm", "hits", "depth", "film_id", "normal"};
-    return k;
+const std::vector<ShortcutInfo>& shortcut_table() {
+    static const std::vector<ShortcutInfo> t = {
+        {"skip_misses", &Shortcuts::skip_misses,
+         "exact to float rounding (deterministic schemes); a stochastic scheme's miss gets its expected value"},
+        {"early_termination", &Shortcuts::early_termination,
+         "drops at most throughput_cutoff times the brightest light per node (spectral-path schemes)"},
+        {"single_polarisation", &Shortcuts::single_polarisation, "bit-identical"},
+        {"recurrence", &Shortcuts::recurrence, "within a few float roundings of the direct phase (more accurate)"},
+        {"skip_unused_aovs", &Shortcuts::skip_unused_aovs, "bit-identical colour and requested AOVs"},
+    };
+    return t;
 }
 
 namespace {
@@ -88,9 +97,14 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                           const RenderSettings& rs) {
     const auto t0 = std::chrono::steady_clock::now();
     PLATEAU_CHECK(scene.tracer && scene.environment && scene.thickness_nm);
+    // The AOVs computed, in channel order: those asked for, or every one (skip_unused_aovs off).
+    std::vector<Aov> aovs;
     for (const auto& a : rs.aovs)
-        if (std::find(known_aovs().begin(), known_aovs().end(), a) == known_aovs().end())
-            throw Error("output.aovs: unknown AOV '" + a + "' (known: thickness_nm, hits, depth, film_id, normal)");
+        if (!find_aov(a)) throw Error("output.aovs: unknown AOV '" + a + "' (known: " + aov_name_list() + ")");
+    for (Aov a : all_aovs())
+        if (!rs.shortcuts.skip_unused_aovs ||
+            std::find(rs.aovs.begin(), rs.aovs.end(), evaluate_aov(a, {}).name) != rs.aovs.end())
+            aovs.push_back(a);
     if (rs.samples_per_pixel < 1) throw Error("render.samples_per_pixel must be >= 1");
     const PinholeCamera camera(cam_settings);
     const auto stack = make_render_stack(scheme, *scene.environment, rs);
@@ -107,14 +121,9 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     res.nodes = scheme.nodes_per_evaluation();
     const size_t npix = size_t(res.width) * size_t(res.height);
     res.xyz.assign(npix * 3, 0.0f);
-    const auto wants = [&](const char* a) { return std::find(rs.aovs.begin(), rs.aovs.end(), a) != rs.aovs.end(); };
-    const bool aov_t = wants("thickness_nm"), aov_h = wants("hits"), aov_d = wants("depth"), aov_f = wants("film_id"),
-               aov_n = wants("normal");
-    const bool any_aov = !rs.shortcuts.skip_unused_aovs || aov_t || aov_h || aov_d || aov_f || aov_n;
-    std::vector<float> a_t, a_h, a_d, a_f, a_nx, a_ny, a_nz;
-    if (any_aov) {
-        for (auto* v : {&a_t, &a_h, &a_d, &a_f, &a_nx, &a_ny, &a_nz}) v->assign(npix, 0.0f);
-    }
+    // One plane per AOV channel, in channel order.
+    for (Aov a : aovs)
+        for (const auto& name : aov_channel_names(a)) res.aovs.emplace_back(name, std::vector<float>(npix, 0.0f));
     if (rs.spectral) {
         res.spectral_lambda_nm.assign(spectral_nodes.begin(), spectral_nodes.end());
         res.spectral.assign(npix * N, 0.0f);
@@ -146,24 +155,28 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                     const V3d d = camera.direction(x + jx, y + jy);
                     scene.tracer->all_hits(camera.origin(), d, 1e-9, std::numeric_limits<double>::infinity(), s.hits);
                     if (int(s.hits.size()) > rs.max_hits) s.hits.resize(size_t(rs.max_hits));
-                    const bool aov_sample = smp == 0 && any_aov;
-                    if (aov_sample) {
-                        a_h[p] = float(s.hits.size());
-                        a_f[p] = -1.0f;
+                    if (s.hits.empty() && rs.shortcuts.skip_misses && !spec)
+                        s.stack->add_unfiltered(scene.environment->lookup(camera.origin(), d), out);
+                    else
+                        trace(scene, s, camera.origin(), d, h, out, spec, counters);
+                    if (smp == 0 && !aovs.empty()) {
+                        FirstHit first;
+                        first.hits = int(s.hits.size());
                         if (!s.hits.empty()) {
                             const SurfaceHit& f = s.hits.front();
-                            a_d[p] = float(f.t);
-                            a_f[p] = float(f.film);
-                            a_nx[p] = float(f.normal.x), a_ny[p] = float(f.normal.y), a_nz[p] = float(f.normal.z);
+                            first.any = true;
+                            first.depth = f.t;
+                            first.film = f.film;
+                            first.normal = f.normal;
+                            // trace() evaluated the first film's thickness already: no second noise lookup.
+                            first.thickness_nm = s.first_thickness_nm;
+                        }
+                        size_t plane = 0;
+                        for (Aov a : aovs) {
+                            const AovValues v = evaluate_aov(a, first);
+                            for (int c = 0; c < v.channels; ++c) res.aovs[plane++].second[p] = v.value[size_t(c)];
                         }
                     }
-                    if (s.hits.empty() && rs.shortcuts.skip_misses && !spec) {
-                        s.stack->add_unfiltered(scene.environment->lookup(camera.origin(), d), out);
-                        continue;
-                    }
-                    trace(scene, s, camera.origin(), d, h, out, spec, counters);
-                    // The tracer evaluated the first film's thickness already: no second noise lookup.
-                    if (aov_sample && !s.hits.empty()) a_t[p] = float(s.first_thickness_nm);
                 }
                 const double inv = 1.0 / rs.samples_per_pixel;
                 for (int c = 0; c < 3; ++c) res.xyz[3 * p + c] = float(out[c] * inv);
@@ -181,18 +194,6 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     res.timings.film_hits = counters.hits.load();
     res.timings.terminated_early = counters.early.load();
 
-    if (any_aov) {
-        const auto keep = [&](const char* name, bool on, std::vector<float>& v) {
-            if (on || !rs.shortcuts.skip_unused_aovs) res.aovs.emplace_back(name, std::move(v));
-        };
-        keep("thickness_nm", aov_t, a_t);
-        keep("hits", aov_h, a_h);
-        keep("depth", aov_d, a_d);
-        keep("film_id", aov_f, a_f);
-        keep("normal.X", aov_n, a_nx);
-        keep("normal.Y", aov_n, a_ny);
-        keep("normal.Z", aov_n, a_nz);
-    }
     return res;
 }
 

@@ -32,7 +32,8 @@
 
 namespace plateau::render {
 
-/// Shortcuts of docs/design.md §7; each is switchable so the studies can measure its error.
+/// Shortcuts of docs/design.md §7; each is switchable so that its cost and its error can be
+/// measured (`plateau study images --shortcuts`, docs/render.md).
 struct Shortcuts {
     bool skip_misses = true;          ///< rays that hit no film never touch spectral code
     bool early_termination = true;    ///< stop a ray when every throughput < throughput_cutoff
@@ -40,6 +41,15 @@ struct Shortcuts {
     bool recurrence = true;           ///< cosine recurrence for nodes even in wavenumber
     bool skip_unused_aovs = true;     ///< AOVs not asked for are not computed
 };
+
+/// The shortcuts by name: the scene keys render.shortcuts.NAME, the EXR header, the studies.
+struct ShortcutInfo {
+    const char* name;
+    bool Shortcuts::*flag;
+    /// What switching it on changes in the image (docs/design.md §7 gives the argument).
+    const char* effect;
+};
+const std::vector<ShortcutInfo>& shortcut_table();
 
 struct RenderSettings {
     bool polarisation_tracked = false;
@@ -50,7 +60,7 @@ struct RenderSettings {
     int max_hits = 256;
     Shortcuts shortcuts;
     bool progress = false;
-    std::vector<std::string> aovs;  ///< thickness_nm, hits, depth, film_id, normal
+    std::vector<std::string> aovs;  ///< AOV names (render/aov.h: thickness_nm, hits, depth, film_id, normal)
     bool spectral = false;          ///< keep per-node spectral radiance (spectral EXR)
     /// Distributed rendering: render only the tiles t with t % tile_ranks == tile_rank (the
     /// others stay zero). Every pixel is computed the same way whichever rank renders it.
@@ -104,8 +114,5 @@ struct RenderResult {
 
 RenderResult render_image(const CameraSettings& camera, const FilmScene& scene, const spectral::Scheme& scheme,
                           const RenderSettings& settings);
-
-/// The AOV names the renderer knows.
-const std::vector<std::string>& known_aovs();
 
 }  // namespace plateau::render

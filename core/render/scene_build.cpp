@@ -184,11 +184,7 @@ std::vector<io::ImageAttribute> render_metadata(const SceneSettings& s, const Re
     const auto add = [&](const char* name, bool on) {
         shortcuts += std::string(shortcuts.empty() ? "" : ",") + name + "=" + (on ? "on" : "off");
     };
-    add("skip_misses", rs.shortcuts.skip_misses);
-    add("early_termination", rs.shortcuts.early_termination);
-    add("single_polarisation", rs.shortcuts.single_polarisation);
-    add("recurrence", rs.shortcuts.recurrence);
-    add("skip_unused_aovs", rs.shortcuts.skip_unused_aovs);
+    for (const auto& sh : shortcut_table()) add(sh.name, rs.shortcuts.*sh.flag);
     return {
         {"plateau:version", std::string(PLATEAU_VERSION_STRING) + " (" + PLATEAU_GIT_DESCRIBE + ")"},
         {"plateau:scene", s.source},

@@ -9,6 +9,7 @@
 #include "common/json_reader.h"
 #include "common/parse.h"
 #include "geometry/cluster_factory.h"
+#include "render/aov.h"
 #include "render/presets.h"
 #include "render/scene.h"
 
@@ -159,11 +160,7 @@ void parse_render(JsonObject o, SceneSettings& s) {
     r.max_hits = int(o.get_int("max_hits", r.max_hits, 1, 65536));
     r.progress = o.get_bool("progress", r.progress);
     JsonObject sc = o.get_object("shortcuts");
-    r.shortcuts.skip_misses = sc.get_bool("skip_misses", r.shortcuts.skip_misses);
-    r.shortcuts.early_termination = sc.get_bool("early_termination", r.shortcuts.early_termination);
-    r.shortcuts.single_polarisation = sc.get_bool("single_polarisation", r.shortcuts.single_polarisation);
-    r.shortcuts.recurrence = sc.get_bool("recurrence", r.shortcuts.recurrence);
-    r.shortcuts.skip_unused_aovs = sc.get_bool("skip_unused_aovs", r.shortcuts.skip_unused_aovs);
+    for (const auto& sh : shortcut_table()) r.shortcuts.*sh.flag = sc.get_bool(sh.name, r.shortcuts.*sh.flag);
     sc.finish();
     o.finish();
 }
@@ -176,10 +173,10 @@ void parse_output(JsonObject o, SceneSettings& s) {
     out.ocio = o.get_string("ocio", out.ocio);
     s.render.aovs = o.get_strings("aovs", s.render.aovs);
     for (const auto& a : s.render.aovs)
-        if (std::find(known_aovs().begin(), known_aovs().end(), a) == known_aovs().end()) {
-            const auto [best, bd] = nearest_name(a, known_aovs());
+        if (!find_aov(a)) {
+            const auto [best, bd] = nearest_name(a, aov_names());
             o.fail("aovs", "unknown AOV '" + a + "'" + (bd <= 3 ? " (did you mean '" + best + "'?)" : "") +
-                               "; known: thickness_nm, hits, depth, film_id, normal");
+                               "; known: " + aov_name_list());
         }
     s.render.spectral = o.get_bool("spectral", s.render.spectral);
     out.colorspace = o.get_choice("colorspace", out.colorspace, {"lin_rec709", "ACEScg"});

@@ -93,7 +93,8 @@ std::shared_ptr<const PathTables<Real>> make_path_tables(const SpectralPathSchem
         t->s_at_node[k] = float(s);
         const int ch = scheme.node_channel(k);
         for (size_t c = 0; c < C; ++c)
-            t->light[c * N + k] = ch >= 0 ? static_cast<Real>(ec.rgb[c][ch]) : static_cast<Real>(emitters[c](lam[k]) / s);
+            t->light[c * N + k] =
+                ch >= 0 ? static_cast<Real>(ec.rgb[c][ch]) : static_cast<Real>(emitters[c](lam[k]) / s);
     }
     // The scheme's own integration of each emitter (for a stochastic scheme its expected value),
     // so that a ray that misses every film costs no spectral work and changes nothing.

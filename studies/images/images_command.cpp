@@ -25,7 +25,7 @@ namespace {
 
 struct ImagesOptions {
     std::string scene, preset, schemes = "rgb1,rgb2,uniform8,uniform16,gauss8,wavenumber16,hero8,lut,fourier-table";
-    std::string size = "960x540", csv, json, png, heatmaps;
+    std::string size = "960x540", csv, json, png, heatmaps, shortcuts = "none";
     std::vector<std::string> sets;
     int repeats = 3;
     double heat_max = 5;
@@ -48,6 +48,7 @@ int run_images(const ImagesOptions& o) {
     const render::SceneSettings s = render::load_scene_or_preset(o.scene, o.preset, sets);
     const auto schemes = spectral::split_scheme_list(o.schemes, "--schemes");
     for (const auto& spec : schemes) render::make_scene_scheme(s, spec);  // validate all first
+    const auto shortcuts = render::parse_shortcut_list(o.shortcuts, "--shortcuts");
     for (auto [p, what] : {std::pair{o.csv, "--csv"}, std::pair{o.json, "--json"}, std::pair{o.png, "--png"}})
         if (!p.empty()) io::check_writable_destination(p, what);
     if (!o.heatmaps.empty()) {
@@ -62,7 +63,8 @@ int run_images(const ImagesOptions& o) {
     const render::ImageStudy st = render::run_image_study(
         s, b, schemes, o.repeats,
         [](const render::CameraSettings& c, const render::FilmScene& f, const spectral::Scheme& sc,
-           const render::RenderSettings& rs) { return render_distributed(c, f, sc, rs); });
+           const render::RenderSettings& rs) { return render_distributed(c, f, sc, rs); },
+        shortcuts);
     if (!mpi::is_root()) return 0;
 
     std::printf("study images: %s, %dx%d, exposure %+.2f stops, %d repeat(s)%s; reference full: %.3f s\n",
@@ -119,6 +121,31 @@ int run_images(const ImagesOptions& o) {
                                          " against full; black 0, pale yellow >= " + format_shortest(o.heat_max)}});
         }
     }
+    if (!st.shortcuts.empty()) {
+        std::printf(
+            "shortcuts, each switched off alone (time saved = time without it - time with it; dE00 added = per-pixel\n"
+            "dE00 of the image with it against the image without it):\n");
+        std::printf("  %-26s %-20s %9s %9s %9s %7s %9s %9s %9s %10s %9s\n", "scheme", "shortcut", "with (s)", "w/o (s)",
+                    "saved (s)", "saved", "changed", "mean dE00", "max dE00", "max |dY|", "stopped");
+        j["shortcuts"] = nlohmann::json::array();
+        for (const auto& e : st.shortcuts) {
+            const double pct = e.time_without_s > 0 ? 100.0 * e.saved_s() / e.time_without_s : 0.0;
+            std::printf("  %-26s %-20s %9.3f %9.3f %9.3f %6.1f%% %9zu %9.2e %9.2e %10.2e %9lld\n", e.scheme.c_str(),
+                        e.shortcut.c_str(), e.time_with_s, e.time_without_s, e.saved_s(), pct, e.pixels_changed,
+                        e.dE00.mean, e.dE00.max, e.max_abs_dY, e.terminated_rays);
+            j["shortcuts"].push_back(
+                {{"scheme", e.scheme},
+                 {"shortcut", e.shortcut},
+                 {"time_with_s", e.time_with_s},
+                 {"time_without_s", e.time_without_s},
+                 {"saved_s", e.saved_s()},
+                 {"pixels_changed", e.pixels_changed},
+                 {"max_abs_dY", e.max_abs_dY},
+                 {"terminated_rays", e.terminated_rays},
+                 {"dE00_added",
+                  {{"mean", e.dE00.mean}, {"p95", e.dE00.p95}, {"p99", e.dE00.p99}, {"max", e.dE00.max}}}});
+        }
+    }
     viz::Series ref;
     ref.label = "full (reference)";
     ref.x = {1e-4};
@@ -162,6 +189,13 @@ void register_study_images(CLI::App& root, Action& chosen) {
     sub->add_option("--png", o->png, "write the Pareto chart (time against p99 dE00)");
     sub->add_option("--heatmaps", o->heatmaps, "directory for the per-scheme dE00 heat maps");
     sub->add_option("--heat-max", o->heat_max, "dE00 shown as the brightest heat-map colour")->capture_default_str();
+    std::string names;
+    for (const auto& sh : render::shortcut_table()) names += (names.empty() ? "" : ", ") + std::string(sh.name);
+    sub->add_option("--shortcuts", o->shortcuts,
+                    "render shortcuts to measure, each switched off alone on full and every scheme: all, none, or "
+                    "names (" +
+                        names + ")")
+        ->capture_default_str();
     sub->callback([&chosen, o] { chosen = [o] { return run_images(*o); }; });
 }
 

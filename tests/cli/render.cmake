@@ -42,6 +42,14 @@ plateau_cli_test(study_images_small EXIT 0 STDOUT "uniform16 +16 .*rgb2 +6 "
        --csv images.csv --json images.json --png pareto.png --heatmaps heat)
 plateau_cli_test(study_images_bad_scheme EXIT 2 STDERR "render.scheme: 'nope'" NOT_EXISTS images.csv
   ARGS study images --preset hypercube --schemes uniform16,nope --csv images.csv)
+plateau_cli_test(study_images_shortcuts EXIT 0
+  STDOUT "shortcuts, each switched off alone.*full +skip_misses .*uniform16 +single_polarisation +[0-9.]+ +[0-9.]+ +-?[0-9.]+ +-?[0-9.]+% +0 "
+  EXISTS images.json
+  ARGS study images --preset hypercube --size 48x27 --repeats 1 --schemes uniform16 --shortcuts all --json images.json)
+plateau_cli_test(study_images_bad_shortcut EXIT 2
+  STDERR "--shortcuts: 'recurence': unknown shortcut \\(did you mean 'recurrence'\\?\\); known: skip_misses"
+  NOT_EXISTS images.json
+  ARGS study images --preset hypercube --shortcuts skip_misses,recurence --json images.json)
 
 # Sequences: names, resume (finished frames are skipped), bad options.
 plateau_cli_test(render_frames EXIT 0 STDOUT "sequence hypercube: 3 frames \\(3 to render" EXISTS hypercube.0001.png hypercube.0003.png
