@@ -40,6 +40,7 @@ add_library(plateau_core STATIC
   colour/colorimetry.cpp
   colour/delta_e.cpp
   spectral/film_kernel.cpp
+  spectral/film_stack.cpp
   spectral/path_schemes.cpp
   spectral/per_film_schemes.cpp
   spectral/adaptive.cpp
@@ -53,6 +54,7 @@ add_library(plateau_core STATIC
   render/camera.cpp
   render/progress.cpp
   render/ray_tracer.cpp
+  render/aov.cpp
   render/renderer.cpp
   render/output.cpp
   render/scene_file.cpp
