@@ -25,6 +25,7 @@ set(PLATEAU_ARCH "auto" CACHE STRING
 
 include(cmake/PlateauDependencies.cmake)
 include(cmake/PlateauCompileOptions.cmake)
+include(cmake/PlateauModules.cmake)
 
 # Data shipped with the repository (CIE tables, the Surface Evolver example).
 set(PLATEAU_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)

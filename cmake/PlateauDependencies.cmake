@@ -26,6 +26,7 @@ endif()
 
 find_package(Imath CONFIG REQUIRED)     # prints a harmless note about PyImath; not fatal
 find_package(OpenEXR CONFIG REQUIRED)
+find_package(PNG REQUIRED)            # PNG files are written through libpng (docs/design.md §8.1)
 find_package(TBB CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)  # imported target is plain `embree`
 find_package(nlohmann_json CONFIG REQUIRED)

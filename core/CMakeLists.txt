@@ -29,10 +29,14 @@ if(GIT_FOUND)
 endif()
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.h @ONLY)
 
-add_library(plateau_core STATIC
+# libplateau_core.so: everything that needs no heavy library (docs/design.md §8.1). Image files
+# and colour management (OpenEXR, libpng, OCIO, OIIO) and ray tracing (Embree) are in modules,
+# loaded when first used; keep OIIO, OCIO, OpenEXR, Embree, VTK and MPI out of this list.
+add_library(plateau_core SHARED
   common/error.cpp
   common/parse.cpp
   common/json_reader.cpp
+  common/module.cpp
   optics/ior.cpp
   optics/stress.cpp
   colour/cie.cpp
@@ -72,13 +76,28 @@ add_library(plateau_core STATIC
   thickness/thickness_field.cpp
   ${_cie_cpp}
 )
-add_library(plateau::core ALIAS plateau_core)
 target_include_directories(plateau_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(plateau_core
   PUBLIC Imath::Imath nlohmann_json::nlohmann_json
-  PRIVATE plateau_compile_options OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-          TBB::tbb Threads::Threads embree)
+  PRIVATE plateau_compile_options TBB::tbb Threads::Threads ${CMAKE_DL_LIBS})
+set_target_properties(plateau_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+# Calls inside the library bind inside it (no interposition through the PLT).
+target_compile_options(plateau_core PRIVATE -fno-semantic-interposition)
+
+# The modules of core (common/module.h).
+plateau_add_module(image io/image_module.cpp io/ocio_module.cpp)
+target_link_libraries(plateau_module_image PRIVATE OpenEXR::OpenEXR PNG::PNG OpenColorIO::OpenColorIO)
+plateau_add_module(oiio io/oiio_module.cpp)
+target_link_libraries(plateau_module_oiio PRIVATE OpenImageIO::OpenImageIO)
+plateau_add_module(embree render/embree_module.cpp)
+target_link_libraries(plateau_module_embree PRIVATE embree)
+
+# plateau::core — the library and its modules (built with it, loaded when used).
+add_library(plateau_core_with_modules INTERFACE)
+target_link_libraries(plateau_core_with_modules INTERFACE plateau_core)
+add_dependencies(plateau_core_with_modules plateau_modules)
+add_library(plateau::core ALIAS plateau_core_with_modules)
 target_compile_definitions(plateau_core PUBLIC PLATEAU_DATA_DIR="${PLATEAU_DATA_DIR}")
 
 # The batched film kernel: sqrt without errno and no FP-trap semantics let g++ if-convert and

@@ -7,7 +7,7 @@ PACKAGES=(
   cmake ninja-build g++ pkgconf
   libopenimageio-dev openimageio-tools
   libopencolorio-dev opencolorio-tools
-  libopenexr-dev libimath-dev
+  libopenexr-dev libimath-dev libpng-dev
   libvtk9-dev
   libembree-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev

@@ -1,5 +1,5 @@
 // Plateau viz — figures (colour strips, line and scatter charts, histograms) drawn with VTK's
-// 2D context and charts, rendered offscreen and written as PNG through OpenImageIO.
+// 2D context and charts, rendered offscreen and written as PNG (io::write_png).
 //
 // Every plot Plateau makes goes through this one path: the interference colour chart, the
 // ΔE00-against-thickness and time-against-error (Pareto) charts of the studies, the panels of
@@ -85,7 +85,7 @@ struct RgbImage {
 
 /// Renders the figure offscreen (starting Xvfb if there is no display).
 RgbImage render_figure(const Figure& figure);
-/// Renders and writes a PNG through OpenImageIO (temporary file, then rename).
+/// Renders and writes a PNG through io::write_png (temporary file, then rename).
 void save_figure_png(const Figure& figure, const std::string& path);
 
 /// Nice tick positions covering [lo, hi] (about `target` of them).

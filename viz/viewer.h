@@ -85,7 +85,7 @@ struct ViewerReport {
 };
 
 /// Runs the viewer: an interactive window (needs an X display), or — with settings.screenshot —
-/// one offscreen frame written as PNG through OpenImageIO (starts a private Xvfb when DISPLAY is
+/// one offscreen frame written as PNG through io::write_png (starts a private Xvfb when DISPLAY is
 /// unset). `colouring` holds the reference and the schemes; it is updated by the viewer.
 /// Throws plateau::Error for bad settings (size, key names, an unusable display).
 ViewerReport run_viewer(const ViewerSource& source, render::VertexColouring& colouring, const ViewerSettings& settings);

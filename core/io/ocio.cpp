@@ -1,223 +1,30 @@
+// Plateau — colour management: the calls into the "image" module, which holds OpenColorIO
+// (io/ocio_module.cpp, io/image_module.h).
 #include "io/ocio.h"
 
-#include <OpenColorIO/OpenColorIO.h>
-
-#include <cstdio>
-#include <map>
-#include <mutex>
-#include <sstream>
-
-#include "common/error.h"
+#include "common/module.h"
 #include "io/atomic_file.h"
-
-namespace OCIO = OCIO_NAMESPACE;
+#include "io/image_module.h"
 
 namespace plateau::io {
+
 namespace {
-
-OCIO::BuiltinTransformRcPtr builtin(const char* style, OCIO::TransformDirection dir = OCIO::TRANSFORM_DIR_FORWARD) {
-    auto t = OCIO::BuiltinTransform::Create();
-    t->setStyle(style);
-    t->setDirection(dir);
-    return t;
-}
-
-OCIO::ConstConfigRcPtr build_config() {
-    auto config = OCIO::Config::CreateRaw()->createEditableCopy();
-    config->setMajorVersion(2);
-    config->setMinorVersion(1);
-    config->setName("plateau");
-    config->setDescription("Plateau built-in config (OCIO built-in transforms only; reference ACES2065-1)");
-    config->clearColorSpaces();
-    config->clearDisplays();
-    config->clearViewTransforms();
-
-    auto add_scene = [&](const char* name, const char* family, const char* desc, OCIO::ConstTransformRcPtr to_ref,
-                         OCIO::ConstTransformRcPtr from_ref) {
-        auto cs = OCIO::ColorSpace::Create(OCIO::REFERENCE_SPACE_SCENE);
-        cs->setName(name);
-        cs->setFamily(family);
-        cs->setDescription(desc);
-        if (to_ref) cs->setTransform(to_ref, OCIO::COLORSPACE_DIR_TO_REFERENCE);
-        if (from_ref) cs->setTransform(from_ref, OCIO::COLORSPACE_DIR_FROM_REFERENCE);
-        config->addColorSpace(cs);
-    };
-
-    {
-        auto cs = OCIO::ColorSpace::Create(OCIO::REFERENCE_SPACE_SCENE);
-        cs->setName("ACES2065-1");
-        cs->setFamily("ACES");
-        cs->setDescription("ACES AP0 linear (the reference space)");
-        config->addColorSpace(cs);
-    }
-    add_scene(kACEScg, "ACES", "ACES AP1 linear", builtin("ACEScg_to_ACES2065-1"), nullptr);
-    add_scene(kXYZ_D65, "Utility", "CIE XYZ with D65 white", nullptr, builtin("UTILITY - ACES-AP0_to_CIE-XYZ-D65_BFD"));
-    auto to_rec709 = OCIO::GroupTransform::Create();
-    to_rec709->appendTransform(builtin("ACEScg_to_ACES2065-1", OCIO::TRANSFORM_DIR_INVERSE));
-    to_rec709->appendTransform(builtin("UTILITY - ACES-AP1_to_LINEAR-REC709_BFD"));
-    add_scene(kLinearRec709, "Utility", "scene-linear Rec.709 / sRGB primaries, D65 white", nullptr, to_rec709);
-    {
-        auto g = OCIO::GroupTransform::Create();
-        g->appendTransform(to_rec709);
-        auto curve = OCIO::ExponentWithLinearTransform::Create();
-        curve->setGamma({2.4, 2.4, 2.4, 1.0});
-        curve->setOffset({0.055, 0.055, 0.055, 0.0});
-        curve->setDirection(OCIO::TRANSFORM_DIR_INVERSE);
-        g->appendTransform(curve);
-        add_scene(kSRGBTexture, "Utility", "sRGB encoded (IEC 61966-2-1) Rec.709 primaries", nullptr, g);
-    }
-    {
-        auto cs = OCIO::ColorSpace::Create(OCIO::REFERENCE_SPACE_SCENE);
-        cs->setName("raw");
-        cs->setFamily("Utility");
-        cs->setIsData(true);
-        cs->setDescription("data, not colour: never converted");
-        config->addColorSpace(cs);
-    }
-    {
-        auto cs = OCIO::ColorSpace::Create(OCIO::REFERENCE_SPACE_DISPLAY);
-        cs->setName("sRGB - Display");
-        cs->setFamily("Display");
-        cs->setDescription("sRGB display (IEC 61966-2-1), from CIE XYZ D65");
-        cs->setTransform(builtin("DISPLAY - CIE-XYZ-D65_to_sRGB"), OCIO::COLORSPACE_DIR_FROM_REFERENCE);
-        config->addColorSpace(cs);
-    }
-    {
-        auto vt = OCIO::ViewTransform::Create(OCIO::REFERENCE_SPACE_SCENE);
-        vt->setName("Un-tone-mapped");
-        vt->setDescription("scene XYZ D65 to display XYZ D65 unchanged");
-        vt->setTransform(builtin("UTILITY - ACES-AP0_to_CIE-XYZ-D65_BFD"), OCIO::VIEWTRANSFORM_DIR_FROM_REFERENCE);
-        config->addViewTransform(vt);
-    }
-    config->addDisplayView(kDisplaySRGB, kViewStandard, "Un-tone-mapped", "sRGB - Display", "", "", "");
-    config->addDisplayView(kDisplaySRGB, "Raw", "raw", "");
-    config->setActiveDisplays(kDisplaySRGB);
-    config->setActiveViews("Standard, Raw");
-
-    config->setRole(OCIO::ROLE_SCENE_LINEAR, kLinearRec709);
-    config->setRole(OCIO::ROLE_DEFAULT, kLinearRec709);
-    config->setRole(OCIO::ROLE_REFERENCE, "ACES2065-1");
-    config->setRole(OCIO::ROLE_INTERCHANGE_SCENE, "ACES2065-1");
-    config->setRole(OCIO::ROLE_INTERCHANGE_DISPLAY, kXYZ_D65);
-    config->setRole(OCIO::ROLE_DATA, "raw");
-    config->setRole(OCIO::ROLE_COLOR_PICKING, kSRGBTexture);
-    config->setRole(OCIO::ROLE_TEXTURE_PAINT, kSRGBTexture);
-    config->validate();
-    return config;
-}
-
-struct State {
-    std::mutex mutex;
-    OCIO::ConstConfigRcPtr config;
-    std::map<std::string, OCIO::ConstCPUProcessorRcPtr> processors;
-};
-
-State& state() {
-    static State s;
-    return s;
-}
-
-OCIO::ConstConfigRcPtr config_locked(State& s) {
-    if (!s.config) {
-        try {
-            s.config = build_config();
-        } catch (const OCIO::Exception& e) {
-            throw Error(std::string("OpenColorIO: cannot build the Plateau config: ") + e.what());
-        }
-    }
-    return s.config;
-}
-
-void apply_processor(const OCIO::ConstCPUProcessorRcPtr& cpu, std::span<float> rgb) {
-    PLATEAU_CHECK(rgb.size() % 3 == 0);
-    // OCIO processes an image line by line; one line of millions of pixels is ~40x slower than
-    // the same pixels as lines of a few thousand (measured: 520 ms vs 14 ms for 1920x1080), so
-    // the buffer is presented as an image of 2048-pixel lines plus a last partial line.
-    const long n = static_cast<long>(rgb.size() / 3), w = 2048, full_lines = n / w, rest = n % w;
-    if (full_lines > 0) {
-        OCIO::PackedImageDesc desc(rgb.data(), w, full_lines, 3);
-        cpu->apply(desc);
-    }
-    if (rest > 0) {
-        OCIO::PackedImageDesc desc(rgb.data() + 3 * w * full_lines, rest, 1, 3);
-        cpu->apply(desc);
-    }
-}
-
+const ImageModule& module() { return modules::table<ImageModule>("image"); }
 }  // namespace
 
-std::string ocio_config_text() {
-    auto& s = state();
-    std::lock_guard lock(s.mutex);
-    std::ostringstream os;
-    config_locked(s)->serialize(os);
-    return os.str();
-}
+std::string ocio_config_text() { return module().ocio_config_text(); }
 
 void write_ocio_config(const std::string& path) { write_text_file(path, ocio_config_text()); }
 
 void ocio_convert(std::span<float> rgb, std::string_view from, std::string_view to) {
-    auto& s = state();
-    OCIO::ConstCPUProcessorRcPtr cpu;
-    {
-        std::lock_guard lock(s.mutex);
-        const std::string key = "cs|" + std::string(from) + "|" + std::string(to);
-        auto it = s.processors.find(key);
-        if (it == s.processors.end()) {
-            try {
-                auto proc = config_locked(s)->getProcessor(std::string(from).c_str(), std::string(to).c_str());
-                it = s.processors.emplace(key, proc->getOptimizedCPUProcessor(OCIO::OPTIMIZATION_DEFAULT)).first;
-            } catch (const OCIO::Exception& e) {
-                throw Error("OpenColorIO: cannot convert '" + std::string(from) + "' to '" + std::string(to) +
-                            "': " + e.what());
-            }
-        }
-        cpu = it->second;
-    }
-    apply_processor(cpu, rgb);
+    module().ocio_convert(rgb, from, to);
 }
 
 void ocio_display(std::span<float> rgb, double exposure_stops, std::string_view from, std::string_view display,
                   std::string_view view) {
-    auto& s = state();
-    OCIO::ConstCPUProcessorRcPtr cpu;
-    {
-        std::lock_guard lock(s.mutex);
-        // Processors are cached per (exposure, source, display, view): building one costs far more
-        // than applying it to a few thousand colours (plateau view re-colours on every camera move).
-        char stops[32];
-        std::snprintf(stops, sizeof stops, "%.17g", exposure_stops);
-        const std::string key =
-            "dv|" + std::string(stops) + "|" + std::string(from) + "|" + std::string(display) + "|" + std::string(view);
-        auto it = s.processors.find(key);
-        if (it != s.processors.end()) {
-            cpu = it->second;
-        } else {
-            try {
-                auto cfg = config_locked(s);
-                auto group = OCIO::GroupTransform::Create();
-                auto ec = OCIO::ExposureContrastTransform::Create();
-                ec->setStyle(OCIO::EXPOSURE_CONTRAST_LINEAR);
-                ec->setExposure(exposure_stops);
-                group->appendTransform(ec);
-                auto dv = OCIO::DisplayViewTransform::Create();
-                dv->setSrc(std::string(from).c_str());
-                dv->setDisplay(std::string(display).c_str());
-                dv->setView(std::string(view).c_str());
-                group->appendTransform(dv);
-                cpu = cfg->getProcessor(group)->getOptimizedCPUProcessor(OCIO::OPTIMIZATION_DEFAULT);
-            } catch (const OCIO::Exception& e) {
-                throw Error("OpenColorIO: display transform '" + std::string(display) + "/" + std::string(view) +
-                            "' from '" + std::string(from) + "': " + e.what());
-            }
-            if (s.processors.size() < 256) s.processors.emplace(key, cpu);
-        }
-    }
-    apply_processor(cpu, rgb);
+    module().ocio_display(rgb, exposure_stops, from, display, view);
 }
 
-std::string ocio_description() {
-    return std::string("OpenColorIO ") + OCIO::GetVersion() + ", Plateau built-in config";
-}
+std::string ocio_description() { return module().ocio_description(); }
 
 }  // namespace plateau::io

@@ -186,9 +186,11 @@ int run_chart(const ChartOptions& o) {
         if (!path.empty()) check_output_path(path, what);
 
     const spectral::Chart chart = spectral::compute_chart(schemes, thicknesses, angles, options);
-    const std::vector<float> lin = reflected_linear_rgb(chart);
+    // Colour management only for images: a CSV-only chart never loads OpenColorIO.
+    const bool images = !o.png.empty() || !o.exr.empty();
+    const std::vector<float> lin = images ? reflected_linear_rgb(chart) : std::vector<float>{};
     double used_exposure = exposure;
-    if (exposure_auto) {
+    if (exposure_auto && images) {
         // Expose on the reference rows when present, so every scheme is shown at the same exposure.
         std::vector<float> ref;
         size_t offset = 0;
@@ -242,7 +244,7 @@ void register_chart(CLI::App& root, Action& chosen) {
     sub->add_option("--size", o->size, "PNG size WIDTHxHEIGHT in pixels")->capture_default_str();
     sub->add_option("--csv", o->csv, "write the chart as CSV");
     sub->add_option("--png", o->png, "write the chart as PNG (VTK figure, OCIO sRGB display)");
-    sub->add_option("--exr", o->exr, "write linear values as OpenEXR (via OpenImageIO)");
+    sub->add_option("--exr", o->exr, "write linear values as OpenEXR");
     sub->callback([&chosen, o] { chosen = [o] { return run_chart(*o); }; });
 }
 

@@ -1,16 +1,32 @@
 // plateau — the command-line front end of Plateau. Every subcommand is registered from its
 // own folder under studies/ (see cli/command.h).
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 
 #include "cli/commands.h"
 #include "cli/mpi_session.h"
 #include "common/error.h"
+#include "common/module.h"
 #include "common/version.h"
+
+namespace {
+// PLATEAU_REPORT_LIBRARIES=FILE: at exit, FILE lists every shared object the process mapped, one
+// a line — what the tests check to show that a command loads only the libraries it uses.
+void report_libraries() {
+    const char* path = std::getenv("PLATEAU_REPORT_LIBRARIES");
+    if (!path || !*path) return;
+    if (std::FILE* f = std::fopen(path, "w")) {
+        for (const auto& name : plateau::modules::loaded_objects()) std::fprintf(f, "%s\n", name.c_str());
+        std::fclose(f);
+    }
+}
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace plateau;
+    if (std::getenv("PLATEAU_REPORT_LIBRARIES")) std::atexit(report_libraries);
     cli::mpi::init(&argc, &argv);
     // Under MPI only rank 0 reports; the others keep stderr for their errors.
     if (cli::mpi::active() && !cli::mpi::is_root()) std::freopen("/dev/null", "w", stdout);

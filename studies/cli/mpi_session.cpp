@@ -1,14 +1,15 @@
+// Plateau command line — running under MPI. MPI itself (libmpi and what it loads) is in the
+// "mpi" module (cli/mpi_module.cpp), loaded only when an MPI launcher started the process.
 #include "cli/mpi_session.h"
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
+#include "common/module.h"
+
 #ifdef PLATEAU_HAVE_MPI
-// The C API only: skip Open MPI's / MPICH's deprecated C++ bindings.
-#define OMPI_SKIP_MPICXX 1
-#define MPICH_SKIP_MPICXX 1
-#include <mpi.h>
+#include "cli/mpi_module.h"
 #endif
 
 namespace plateau::cli::mpi {
@@ -22,15 +23,17 @@ bool launched_by_mpirun() {
         if (std::getenv(v)) return true;
     return false;
 }
+
+#ifdef PLATEAU_HAVE_MPI
+const MpiModule& module() { return modules::table<MpiModule>("mpi"); }
+#endif
 }  // namespace
 
 void init(int* argc, char*** argv) {
 #ifdef PLATEAU_HAVE_MPI
     if (!launched_by_mpirun()) return;
-    MPI_Init(argc, argv);
+    module().init(argc, argv, &g_rank, &g_size);
     g_active = true;
-    MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &g_size);
 #else
     (void)argc, (void)argv;
     if (launched_by_mpirun())
@@ -42,9 +45,9 @@ void init(int* argc, char*** argv) {
 
 void finalize() {
 #ifdef PLATEAU_HAVE_MPI
-    if (g_active) MPI_Finalize();
-    g_active = false;
+    if (g_active) module().finalize();
 #endif
+    g_active = false;
 }
 
 bool active() { return g_active; }
@@ -61,90 +64,53 @@ void fail(const std::string& where, const std::string& message, int status) {
     std::fprintf(stderr, "%s%s: error: %s\n", where.c_str(), rank_tag().c_str(), message.c_str());
     std::fflush(stderr);
 #ifdef PLATEAU_HAVE_MPI
-    if (g_active && g_size > 1) MPI_Abort(MPI_COMM_WORLD, status);
-    finalize();
+    if (g_active && g_size > 1) module().abort(status);
 #endif
+    finalize();
     std::exit(status);
 }
 
-namespace {
+std::vector<float> gather_floats(const std::vector<float>& mine) {
 #ifdef PLATEAU_HAVE_MPI
-template <class T>
-MPI_Datatype mpi_type();
-template <>
-MPI_Datatype mpi_type<float>() {
-    return MPI_FLOAT;
-}
-template <>
-MPI_Datatype mpi_type<double>() {
-    return MPI_DOUBLE;
-}
-#endif
-
-template <class T>
-std::vector<T> gather(const std::vector<T>& mine) {
-#ifdef PLATEAU_HAVE_MPI
-    if (g_active && g_size > 1) {
-        const int n = int(mine.size());
-        std::vector<int> counts(static_cast<size_t>(g_size), 0), displs(static_cast<size_t>(g_size), 0);
-        MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-        std::vector<T> all;
-        if (g_rank == 0) {
-            long total = 0;
-            for (int r = 0; r < g_size; ++r) displs[size_t(r)] = int(total), total += counts[size_t(r)];
-            all.resize(size_t(total));
-        }
-        MPI_Gatherv(mine.data(), n, mpi_type<T>(), all.data(), counts.data(), displs.data(), mpi_type<T>(), 0,
-                    MPI_COMM_WORLD);
-        return all;
-    }
+    if (g_active && g_size > 1) return module().gather_floats(mine, g_rank, g_size);
 #endif
     return mine;
 }
-}  // namespace
 
-std::vector<float> gather_floats(const std::vector<float>& mine) { return gather(mine); }
-std::vector<double> gather_doubles(const std::vector<double>& mine) { return gather(mine); }
+std::vector<double> gather_doubles(const std::vector<double>& mine) {
+#ifdef PLATEAU_HAVE_MPI
+    if (g_active && g_size > 1) return module().gather_doubles(mine, g_rank, g_size);
+#endif
+    return mine;
+}
 
 void send_floats(const std::vector<float>& data, int to, int tag) {
 #ifdef PLATEAU_HAVE_MPI
-    const long n = long(data.size());
-    MPI_Send(&n, 1, MPI_LONG, to, tag, MPI_COMM_WORLD);
-    MPI_Send(data.data(), int(n), MPI_FLOAT, to, tag, MPI_COMM_WORLD);
+    if (g_active) module().send_floats(data, to, tag);
 #else
     (void)data, (void)to, (void)tag;
 #endif
 }
 
 std::vector<float> recv_floats(int from, int tag) {
-    std::vector<float> out;
 #ifdef PLATEAU_HAVE_MPI
-    long n = 0;
-    MPI_Recv(&n, 1, MPI_LONG, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    out.resize(size_t(n));
-    MPI_Recv(out.data(), int(n), MPI_FLOAT, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (g_active) return module().recv_floats(from, tag);
 #else
     (void)from, (void)tag;
 #endif
-    return out;
+    return {};
 }
 
 std::vector<std::int64_t> broadcast(const std::vector<std::int64_t>& from_root) {
-    std::vector<std::int64_t> v = from_root;
 #ifdef PLATEAU_HAVE_MPI
-    if (g_active && g_size > 1) {
-        long n = long(v.size());
-        MPI_Bcast(&n, 1, MPI_LONG, 0, MPI_COMM_WORLD);
-        v.resize(size_t(n));
-        MPI_Bcast(v.data(), int(n), MPI_INT64_T, 0, MPI_COMM_WORLD);
-    }
+    if (g_active && g_size > 1) return module().broadcast(from_root);
 #endif
-    return v;
+    return from_root;
 }
 
 double wtime() {
 #ifdef PLATEAU_HAVE_MPI
-    if (g_active) return MPI_Wtime();
+    if (g_active) return module().wtime();
 #endif
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }

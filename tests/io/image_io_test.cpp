@@ -71,7 +71,7 @@ TEST(ImageIo, TemporaryFileIsRemovedUnlessCommitted) {
     EXPECT_EQ(fs::file_size(target), 5u);
 }
 
-TEST(ImageIo, PngIsWrittenThroughOiio) {
+TEST(ImageIo, PngWrittenWithLibpngReadsBackThroughOiio) {
     std::vector<std::uint8_t> px(8 * 2 * 3, 200);
     const auto path = scratch("p.png").string();
     io::write_png(path, 8, 2, 3, px);
