@@ -39,6 +39,7 @@ add_library(plateau_core SHARED
   common/module.cpp
   optics/ior.cpp
   optics/stress.cpp
+  optics/film_table.cpp
   colour/cie.cpp
   colour/colorimetry.cpp
   colour/delta_e.cpp
