@@ -49,6 +49,7 @@ add_library(plateau_core SHARED
   spectral/adaptive.cpp
   spectral/chart.cpp
   spectral/study.cpp
+  spectral/table_cache.cpp
   io/atomic_file.cpp
   io/image_io.cpp
   io/ocio.cpp

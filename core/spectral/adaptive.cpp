@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <numbers>
 
 #include "colour/delta_e.h"
@@ -14,6 +12,7 @@
 #include "common/parse.h"
 #include "optics/thin_film.h"
 #include "spectral/scheme_factory.h"
+#include "spectral/table_cache.h"
 
 namespace plateau::spectral {
 
@@ -38,16 +37,11 @@ struct AdaptiveScheme::Calibration {
     double cos_edges[kAngleBands + 1];
 };
 
-AdaptiveScheme::AdaptiveScheme(const SchemeOptions& o, double tol) : PerFilmScheme(o), m_tol(tol) {
-    m_n0 = o.ior(550.0);
-    static std::mutex mutex;
-    static std::map<std::string, std::weak_ptr<const Calibration>> cache;
-    const std::string key =
-        colour::to_string(o.observer) + "|" + o.illuminant.name() + "|" + o.ior.to_string() + "|" + format_g17(tol);
-    std::lock_guard<std::mutex> lock(mutex);
-    if ((m_cal = cache[key].lock())) return;
+namespace {
 
-    auto cal = std::make_shared<Calibration>();
+/// The candidates (cheapest first), the cells and the angle bands, without the choices.
+std::shared_ptr<AdaptiveScheme::Calibration> calibration_frame(const SchemeOptions& o) {
+    auto cal = std::make_shared<AdaptiveScheme::Calibration>();
     SchemeOptions plain = o;
     plain.incoherent_above_nm = -1;
     cal->candidates.push_back(make_scheme("incoherent", plain));
@@ -56,16 +50,20 @@ AdaptiveScheme::AdaptiveScheme(const SchemeOptions& o, double tol) : PerFilmSche
         if (n >= 4) cal->candidates.push_back(make_scheme("wavenumber" + std::to_string(n), plain));
     }
     cal->candidates.push_back(make_scheme("full", plain));
-    const Scheme& full = *cal->candidates.back();
     cal->edges = u_edges();
     for (int b = 0; b <= kAngleBands; ++b) cal->cos_edges[b] = std::cos(kAngleEdges[b] * std::numbers::pi / 180.0);
     cal->cos_edges[kAngleBands] = 0.0;
-    const size_t ncell = cal->edges.size();
-    cal->choice.assign(ncell * kAngleBands, static_cast<int>(cal->candidates.size()) - 1);
-    const colour::XYZ white = m_white;
-    const double n0 = m_n0;
+    cal->choice.assign(cal->edges.size() * kAngleBands, static_cast<int>(cal->candidates.size()) - 1);
+    return cal;
+}
 
-    // Isolated: this runs under a cache lock, so its threads must not pick up outer tasks.
+/// Per (cell, band) the cheapest candidate within tol/2 of `full` on a grid of samples.
+std::shared_ptr<const AdaptiveScheme::Calibration> calibrate(const SchemeOptions& o, double tol,
+                                                             const colour::XYZ& white, double n0) {
+    auto cal = calibration_frame(o);
+    const Scheme& full = *cal->candidates.back();
+    const size_t ncell = cal->edges.size();
+    // Isolated: its threads must not pick up outer tasks while other callers wait for this table.
     tbb::this_task_arena::isolate([&] {
         tbb::parallel_for(size_t(0), ncell * kAngleBands, [&](size_t cell) {
             const size_t iu = cell / kAngleBands;
@@ -108,8 +106,39 @@ AdaptiveScheme::AdaptiveScheme(const SchemeOptions& o, double tol) : PerFilmSche
             }
         });
     });
-    cache[key] = cal;
-    m_cal = cal;
+    return cal;
+}
+
+/// On disk the calibration is its choices; the candidates and cells are rebuilt.
+TableCodec<AdaptiveScheme::Calibration> calibration_codec(const SchemeOptions& o) {
+    return {[](const AdaptiveScheme::Calibration& c) {
+                TableWriter w;
+                w.vector(c.choice);
+                return std::move(w).bytes();
+            },
+            [o](std::span<const char> bytes) -> std::shared_ptr<const AdaptiveScheme::Calibration> {
+                TableReader r(bytes);
+                auto choice = r.vector<int>();
+                auto cal = calibration_frame(o);
+                if (!r.ok() || choice.size() != cal->choice.size()) return nullptr;
+                for (int c : choice)
+                    if (c < 0 || c >= static_cast<int>(cal->candidates.size())) return nullptr;
+                cal->choice = std::move(choice);
+                return cal;
+            }};
+}
+
+}  // namespace
+
+AdaptiveScheme::AdaptiveScheme(const SchemeOptions& o, double tol) : PerFilmScheme(o), m_tol(tol) {
+    m_n0 = o.ior(550.0);
+    const std::string key =
+        colour::to_string(o.observer) + "|" + o.illuminant.name() + "|" + o.ior.to_string() + "|" + format_g17(tol);
+    m_cal = cached_table<Calibration>(
+        key,
+        "the adaptive:" + format_shortest(tol) + " calibration (" + o.illuminant.name() + ", " +
+            colour::to_string(o.observer) + ", n = " + o.ior.to_string() + ")",
+        [&] { return calibrate(o, tol, m_white, m_n0); }, calibration_codec(o));
 }
 
 std::string AdaptiveScheme::name() const { return "adaptive:" + format_shortest(m_tol); }

@@ -14,6 +14,7 @@
 #include "optics/thin_film.h"
 #include "spectral/per_film.h"
 #include "spectral/scheme_factory.h"
+#include "spectral/table_cache.h"
 
 namespace plateau::spectral {
 
@@ -221,6 +222,21 @@ struct TransformTable {
         double a[4][3];  ///< C(t) = a0 + t (a1 + t (a2 + t a3)) per channel
     };
     std::vector<Interval> intervals;
+    TransformTable() = default;
+    static TableCodec<TransformTable> codec() {
+        return {[](const TransformTable& t) {
+                    TableWriter w;
+                    w.vector(t.intervals);
+                    return std::move(w).bytes();
+                },
+                [](std::span<const char> bytes) -> std::shared_ptr<const TransformTable> {
+                    TableReader r(bytes);
+                    auto t = std::make_shared<TransformTable>();
+                    t->intervals = r.vector<Interval>();
+                    const size_t n = static_cast<size_t>(kMax / kStep) + 2;
+                    return r.ok() && t->intervals.size() == n - 1 ? t : nullptr;
+                }};
+    }
     explicit TransformTable(const SchemeOptions& o) {
         const colour::Colorimeter ref(o.observer, o.illuminant);
         const size_t n = static_cast<size_t>(kMax / kStep) + 2;
@@ -269,16 +285,17 @@ struct TransformTable {
     }
 };
 
-/// Tables are built once per (observer, illuminant) and shared.
+/// Tables are built once per process for their key and shared (spectral/table_cache.h).
 template <class Table>
-std::shared_ptr<const Table> shared_table(const std::string& key, const std::function<std::shared_ptr<Table>()>& make) {
-    static std::mutex mutex;
-    static std::map<std::string, std::weak_ptr<const Table>> cache;
-    std::lock_guard<std::mutex> lock(mutex);
-    if (auto p = cache[key].lock()) return p;
-    std::shared_ptr<const Table> t = make();
-    cache[key] = t;
-    return t;
+std::shared_ptr<const Table> shared_table(const std::string& key, const std::string& what,
+                                          const std::function<std::shared_ptr<Table>()>& make) {
+    return cached_table<Table>(
+        key, what, [&] { return std::shared_ptr<const Table>(make()); }, Table::codec());
+}
+
+/// The options a table depends on, for a progress line: "D65, CIE 1931 2 Degree Standard Observer, n = 1.33".
+std::string options_text(const SchemeOptions& o) {
+    return o.illuminant.name() + ", " + colour::to_string(o.observer) + ", n = " + o.ior.to_string();
 }
 
 std::string options_key(const SchemeOptions& o) {
@@ -289,8 +306,10 @@ class FourierTableScheme final : public FourierSchemeBase {
 public:
     explicit FourierTableScheme(const SchemeOptions& o)
         : FourierSchemeBase(o),
-          m_table(shared_table<TransformTable>(colour::to_string(o.observer) + "|" + o.illuminant.name(),
-                                               [&] { return std::make_shared<TransformTable>(o); })) {}
+          m_table(shared_table<TransformTable>(
+              colour::to_string(o.observer) + "|" + o.illuminant.name(),
+              "the fourier-table transforms (" + o.illuminant.name() + ", " + colour::to_string(o.observer) + ")",
+              [&] { return std::make_shared<TransformTable>(o); })) {}
     std::string name() const override { return "fourier-table"; }
     FilmColourSP film_sp(double d, double cos_i) const override {
         const TransformTable& t = *m_table;
@@ -317,6 +336,36 @@ struct LutTable {
     double n0 = 1.33;
     std::vector<float> cells;        ///< [j][i][6]: Rs X,Y,Z, Rp X,Y,Z
     std::vector<double> incoherent;  ///< [j][6]
+    LutTable() = default;
+    static TableCodec<LutTable> codec() {
+        return {[](const LutTable& t) {
+                    TableWriter w;
+                    w.value(t.spec.du_nm);
+                    w.value(t.spec.u_max_nm);
+                    w.value(t.spec.n_cos);
+                    w.value(static_cast<std::uint64_t>(t.nu));
+                    w.value(t.n0);
+                    w.vector(t.cells);
+                    w.vector(t.incoherent);
+                    return std::move(w).bytes();
+                },
+                [](std::span<const char> bytes) -> std::shared_ptr<const LutTable> {
+                    TableReader r(bytes);
+                    auto t = std::make_shared<LutTable>();
+                    t->spec.du_nm = r.value<double>();
+                    t->spec.u_max_nm = r.value<double>();
+                    t->spec.n_cos = r.value<int>();
+                    t->nu = static_cast<size_t>(r.value<std::uint64_t>());
+                    t->n0 = r.value<double>();
+                    t->cells = r.vector<float>();
+                    t->incoherent = r.vector<double>();
+                    const size_t nc = static_cast<size_t>(t->spec.n_cos);
+                    return r.ok() && t->nu >= 2 && nc >= 2 && t->cells.size() == nc * t->nu * 6 &&
+                                   t->incoherent.size() == nc * 6
+                               ? t
+                               : nullptr;
+                }};
+    }
     LutTable(const SchemeOptions& o, LutSpec s) : spec(s) {
         n0 = o.ior(550.0);
         nu = static_cast<size_t>(std::llround(s.u_max_nm / s.du_nm)) + 1;
@@ -351,9 +400,15 @@ struct LutTable {
 class LutScheme final : public PerFilmScheme {
 public:
     LutScheme(const SchemeOptions& o, LutSpec s, std::string name) : PerFilmScheme(o), m_name(std::move(name)) {
-        char key[128];
-        std::snprintf(key, sizeof key, "|%g|%d|%g", s.du_nm, s.n_cos, s.u_max_nm);
-        m_table = shared_table<LutTable>(options_key(o) + key, [&] { return std::make_shared<LutTable>(o, s); });
+        // Every parameter in full: %g would let u_max 123456.7 and 123457 share a table.
+        std::string key = options_key(o);
+        for (const std::string& part : {format_shortest(s.du_nm), std::to_string(s.n_cos), format_shortest(s.u_max_nm)})
+            key.append("|").append(part);
+        m_table = shared_table<LutTable>(key,
+                                         "the " + m_name + " table (" + options_text(o) + "; " +
+                                             std::to_string(std::llround(s.u_max_nm / s.du_nm) + 1) + " x " +
+                                             std::to_string(s.n_cos) + " cells)",
+                                         [&] { return std::make_shared<LutTable>(o, s); });
     }
     std::string name() const override { return m_name; }
 
@@ -518,14 +573,8 @@ std::vector<GaussianLobe> fit_lobes(const std::vector<double>& x, const std::vec
 
 }  // namespace
 
-std::array<std::vector<GaussianLobe>, 3> fit_weighted_cmfs(const SchemeOptions& o) {
-    static std::mutex mutex;
-    static std::map<std::string, std::array<std::vector<GaussianLobe>, 3>> cache;
-    const std::string key = colour::to_string(o.observer) + "|" + o.illuminant.name();
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (auto it = cache.find(key); it != cache.end()) return it->second;
-    }
+namespace {
+std::array<std::vector<GaussianLobe>, 3> fit_weighted_cmfs_now(const SchemeOptions& o) {
     const colour::Colorimeter ref(o.observer, o.illuminant);
     std::vector<double> x;
     for (double l : ref.wavelengths_nm()) x.push_back(1.0 / l);
@@ -547,9 +596,15 @@ std::array<std::vector<GaussianLobe>, 3> fit_weighted_cmfs(const SchemeOptions& 
         for (auto& e : g) e.amplitude *= ref.white()[c] / total;
         out[c] = g;
     }
-    std::lock_guard<std::mutex> lock(mutex);
-    cache[key] = out;
     return out;
+}
+}  // namespace
+
+std::array<std::vector<GaussianLobe>, 3> fit_weighted_cmfs(const SchemeOptions& o) {
+    using Lobes = std::array<std::vector<GaussianLobe>, 3>;
+    return *cached_table<Lobes>(colour::to_string(o.observer) + "|" + o.illuminant.name(),
+                                "the Gaussian fits of the colour-matching functions (" + o.illuminant.name() + ")",
+                                [&] { return std::make_shared<const Lobes>(fit_weighted_cmfs_now(o)); });
 }
 
 std::unique_ptr<Scheme> make_per_film_scheme(std::string_view spec, const SchemeOptions& o, std::string_view what) {
