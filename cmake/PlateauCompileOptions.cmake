@@ -2,7 +2,8 @@
 
 add_library(plateau_compile_options INTERFACE)
 target_compile_options(plateau_compile_options INTERFACE
-  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow=local -Wno-psabi>)
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic>
+  $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>>:-Wshadow=local -Wno-psabi>)
 if(PLATEAU_WARNINGS_AS_ERRORS)
   target_compile_options(plateau_compile_options INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
 endif()
@@ -30,3 +31,11 @@ if(_arch_flag)
 endif()
 message(STATUS "Plateau: ISA flags '${_arch_flag}' (PLATEAU_ARCH=${PLATEAU_ARCH})")
 set(PLATEAU_ARCH_FLAGS "${_arch_flag}" CACHE INTERNAL "")
+
+# Sanitizers (scripts/run-sanitizers.sh: clang, address + undefined) for all code of the project,
+# tests included; undefined behaviour is fatal, so a test that triggers it fails.
+if(PLATEAU_SANITIZE)
+  add_compile_options(-fsanitize=${PLATEAU_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${PLATEAU_SANITIZE})
+  message(STATUS "Plateau: sanitizers ${PLATEAU_SANITIZE}")
+endif()

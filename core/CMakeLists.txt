@@ -31,6 +31,7 @@ configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/
 
 add_library(plateau_core STATIC
   common/error.cpp
+  common/limits.cpp
   common/parse.cpp
   common/json_reader.cpp
   optics/ior.cpp

@@ -102,17 +102,18 @@ void write_vtp(const std::string& path, const geometry::TriangleMesh& mesh, cons
         pd->GetFieldData()->AddArray(s);
     }
 
-    io::check_writable_destination(path, "--vtp");
-    io::TemporaryFile tmp(path);
+    io::check_writable_destination(path, "--vtp", {".vtp"});
+    // VTK writes into memory and the file goes through write_text_file: VTK's own file output
+    // crashes (ASCII) or logs pages of messages (binary) when the disk is full.
     vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(tmp.path().c_str());
+    writer->SetWriteToOutputString(true);
     writer->SetInputData(pd);
     if (options.ascii)
         writer->SetDataModeToAscii();
     else
         writer->SetDataModeToAppended();
     if (writer->Write() != 1 || writer->GetErrorCode() != 0) throw Error(path + ": cannot write the VTK PolyData file");
-    tmp.commit();
+    io::write_text_file(path, writer->GetOutputString());
 }
 
 }  // namespace plateau::viz

@@ -34,6 +34,10 @@ private:
     long m_line;
 };
 
+/// A message made fit for one line of a terminal: control characters (a newline in a key, a
+/// tab in a file name) become escapes such as "\n", and invalid or unprintable bytes "\xff".
+std::string one_line(const std::string& message);
+
 namespace detail {
 [[noreturn]] void check_failed(const char* expr, const char* file, int line, const char* msg);
 }  // namespace detail

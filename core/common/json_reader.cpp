@@ -4,27 +4,72 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "common/parse.h"
 
 namespace plateau {
 
+namespace {
+
+/// Line and column (1-based) of byte `byte` of `text`.
+std::string line_col(const std::string& text, size_t byte) {
+    byte = std::min(byte, text.size());
+    long line = 1, col = 1;
+    for (size_t i = 0; i < byte; ++i) {
+        if (text[i] == '\n')
+            ++line, col = 1;
+        else
+            ++col;
+    }
+    return std::to_string(line) + ":" + std::to_string(col);
+}
+
+/// nlohmann's message without its "[json.exception.xxx.nnn] " prefix.
+std::string bare_message(const nlohmann::json::exception& e) {
+    std::string msg = e.what();
+    if (auto p = msg.find("] "); p != std::string::npos && msg[0] == '[') msg = msg.substr(p + 2);
+    return msg;
+}
+
+/// Thrown by the parser callback when the document nests too deeply.
+struct TooDeep {};
+
+}  // namespace
+
 nlohmann::json parse_json_text(const std::string& text, const std::string& filename) {
+    if (text.size() > limits::kMaxJsonBytes)
+        throw Error(filename + ": the document has " + std::to_string(text.size()) + " bytes; at most " +
+                    std::to_string(limits::kMaxJsonBytes) + " are accepted");
+    // The callback sees every value with its depth; refusing deep nesting here keeps every later
+    // recursive walk of the document (dump, comparison, destruction) shallow.
+    // The depth given with an object or array start is that of the enclosing container.
+    const nlohmann::json::parser_callback_t depth_check = [](int depth, nlohmann::json::parse_event_t event,
+                                                             nlohmann::json&) {
+        using E = nlohmann::json::parse_event_t;
+        if ((event == E::object_start || event == E::array_start) && depth >= limits::kMaxJsonDepth) throw TooDeep{};
+        return true;
+    };
     try {
-        return nlohmann::json::parse(text, nullptr, true, /*ignore_comments=*/true);
+        return nlohmann::json::parse(text, depth_check, true, /*ignore_comments=*/true);
+    } catch (const TooDeep&) {
+        throw Error(filename + ": invalid JSON: nested deeper than " + std::to_string(limits::kMaxJsonDepth) +
+                    " levels");
     } catch (const nlohmann::json::parse_error& e) {
         // e.byte is the 1-based offset of the offending character.
-        size_t byte = e.byte == 0 ? 0 : e.byte - 1;
-        byte = std::min(byte, text.size());
-        long line = 1, col = 1;
-        for (size_t i = 0; i < byte; ++i) {
-            if (text[i] == '\n')
-                ++line, col = 1;
-            else
-                ++col;
-        }
+        const size_t byte = e.byte == 0 ? 0 : e.byte - 1;
         std::string msg = e.what();
         if (auto p = msg.find("syntax error"); p != std::string::npos) msg = msg.substr(p);
-        throw Error(filename + ":" + std::to_string(line) + ":" + std::to_string(col) + ": invalid JSON: " + msg);
+        throw Error(filename + ":" + line_col(text, byte) + ": invalid JSON: " + msg);
+    } catch (const nlohmann::json::exception& e) {
+        // A number too large for a double ("number overflow parsing '1e999'"): find the token.
+        const std::string msg = bare_message(e);
+        std::string where;
+        if (auto q = msg.find('\''); q != std::string::npos) {
+            const std::string token = msg.substr(q + 1, msg.rfind('\'') - q - 1);
+            if (auto at = text.find(token); !token.empty() && at != std::string::npos)
+                where = ":" + line_col(text, at);
+        }
+        throw Error(filename + where + ": invalid JSON: " + msg + " (numbers must fit a double)");
     }
 }
 
@@ -78,7 +123,7 @@ const nlohmann::json* JsonObject::get_raw(const std::string& key) { return find(
 
 namespace {
 std::string shown(const nlohmann::json& v) {
-    std::string s = v.dump();
+    std::string s = v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     if (s.size() > 60) s = s.substr(0, 57) + "...";
     return s;
 }
@@ -190,24 +235,50 @@ void JsonObject::finish() const {
     }
 }
 
+int json_depth(const nlohmann::json& value) {
+    // Iterative: the value may come from anywhere, and a recursive walk is what must not happen.
+    int deepest = 0;
+    std::vector<std::pair<const nlohmann::json*, int>> stack{{&value, 0}};
+    while (!stack.empty()) {
+        const auto [v, d] = stack.back();
+        stack.pop_back();
+        if (!v->is_structured()) continue;
+        deepest = std::max(deepest, d + 1);
+        for (const auto& child : *v) stack.emplace_back(&child, d + 1);
+    }
+    return deepest;
+}
+
 void apply_json_override(nlohmann::json& doc, const std::string& assignment) {
     const auto eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0) throw Error("--set: '" + assignment + "': expected key.path=value");
     const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+    if (assignment.size() > limits::kMaxJsonBytes)
+        throw Error("--set: the assignment has " + std::to_string(assignment.size()) + " bytes; at most " +
+                    std::to_string(limits::kMaxJsonBytes) + " are accepted");
+    const std::string shown_assignment = assignment.size() > 80 ? assignment.substr(0, 77) + "..." : assignment;
     nlohmann::json value;
     try {
-        value = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error&) {
+        value = parse_json_text(text, "--set");
+    } catch (const Error& e) {
+        // Not JSON: the text itself is the (string) value, unless it is JSON that breaks a limit.
+        const std::string why = e.what();
+        if (why.find("nested deeper") != std::string::npos || why.find("numbers must fit") != std::string::npos)
+            throw Error("--set: '" + shown_assignment + "': " + why.substr(why.find("invalid JSON")));
         value = text;
     }
     nlohmann::json* node = &doc;
     size_t start = 0;
+    int depth = 0;
     while (true) {
         const size_t dot = path.find('.', start);
         const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
         if (key.empty()) throw Error("--set: '" + assignment + "': empty key in '" + path + "'");
         if (!node->is_object())
             throw Error("--set: '" + assignment + "': '" + path.substr(0, start - 1) + "' is not an object");
+        if (++depth + json_depth(value) > limits::kMaxJsonDepth)
+            throw Error("--set: '" + shown_assignment + "': nested deeper than " +
+                        std::to_string(limits::kMaxJsonDepth) + " levels");
         if (dot == std::string::npos) {
             (*node)[key] = value;
             return;

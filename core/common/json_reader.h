@@ -12,6 +12,8 @@
 namespace plateau {
 
 /// Parses JSON text (comments allowed); syntax errors throw "file:line:col: invalid JSON: ...".
+/// Documents larger than limits::kMaxJsonBytes, nested deeper than limits::kMaxJsonDepth or
+/// with numbers beyond the range of a double are refused the same way.
 nlohmann::json parse_json_text(const std::string& text, const std::string& filename);
 
 /// Levenshtein distance, for "did you mean" suggestions.
@@ -48,6 +50,8 @@ public:
     void finish() const;
     /// "camera.fov_deg"
     std::string where(const std::string& key) const;
+    /// The file named in errors.
+    const std::string& file() const { return m_file; }
     [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
 private:
@@ -57,6 +61,9 @@ private:
     std::string m_path, m_file;
     std::set<std::string> m_known;
 };
+
+/// Nesting depth: 0 for a scalar, 1 for [] or {"a": 1}, 2 for [[1]] (iterative, any depth).
+int json_depth(const nlohmann::json& value);
 
 /// Applies "a.b.c=VALUE" to a JSON document: VALUE is parsed as JSON when it is valid JSON
 /// (numbers, true/false, null, [..], {..}, "quoted"), otherwise taken as a string.

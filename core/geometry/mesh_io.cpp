@@ -162,6 +162,7 @@ EvolverMesh read_evolver(const std::string& off_path, const std::string& bodies_
     }
     std::vector<long> face_line(nf);
     std::vector<std::vector<int>> faces(nf);
+    std::vector<long> seen_in_face(static_cast<size_t>(nv), -1);  // repeated-vertex check in O(n) per face
     for (long k = 0; k < nf; ++k) {
         if (!next())
             throw FileError(path, static_cast<long>(lines.size()),
@@ -175,8 +176,9 @@ EvolverMesh read_evolver(const std::string& off_path, const std::string& bodies_
                                 std::to_string(tok.size() - 1));
         for (long j = 1; j <= n; ++j) {
             const long v = integer(tok[j], path, at(), what + ": vertex index", 0, nv - 1);
-            if (std::count(faces[k].begin(), faces[k].end(), static_cast<int>(v)))
+            if (seen_in_face[static_cast<size_t>(v)] == k)
                 throw FileError(path, at(), what + ": vertex " + std::to_string(v) + " appears twice");
+            seen_in_face[static_cast<size_t>(v)] = k;
             faces[k].push_back(static_cast<int>(v));
         }
         face_line[k] = at();

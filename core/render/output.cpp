@@ -67,6 +67,8 @@ double auto_exposure_stops(const RenderResult& r) {
 double write_render_outputs(const RenderResult& r, const OutputSettings& o,
                             const std::vector<io::ImageAttribute>& metadata) {
     double exposure = o.exposure_stops;
+    // The EXR, the PNG and the OCIO config appear together or not at all.
+    io::OutputGroup group;
     if (!o.exr.empty()) io::write_exr(o.exr, render_exr_image(r, o.colorspace, metadata), o.compression);
     if (!o.png.empty()) {
         if (o.exposure_auto) exposure = auto_exposure_stops(r);
@@ -82,7 +84,17 @@ double write_render_outputs(const RenderResult& r, const OutputSettings& o,
         io::write_png(o.png, r.width, r.height, 3, px, attrs);
     }
     if (!o.ocio.empty()) io::write_ocio_config(o.ocio);
+    group.commit();
     return exposure;
+}
+
+double render_memory_bytes(int width, int height, const RenderSettings& rs, size_t spectral_nodes, bool gathered) {
+    const bool any_aov = !rs.aovs.empty() || !rs.shortcuts.skip_unused_aovs;
+    // The renderer keeps all seven AOV planes while rendering when any is asked for.
+    const double channels = 3.0 + (any_aov ? 7.0 : 0.0) + (rs.spectral ? double(spectral_nodes) : 0.0);
+    const double pixels = double(width) * double(height);
+    // Result + EXR image (+ the gather buffer), then RGB for the EXR, RGB and bytes for the PNG.
+    return pixels * sizeof(float) * (channels * (gathered ? 3.0 : 2.0) + 3.0 + 3.0 + 1.0);
 }
 
 }  // namespace plateau::render

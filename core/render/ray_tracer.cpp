@@ -72,6 +72,14 @@ void mesh_filter(const RTCFilterFunctionNArguments* args) {
     args->valid[0] = 0;  // reject: keep traversing
 }
 
+/// Embree's RayK::valid(): |org|, |dir| ≤ FLT_LARGE (1.844e18) componentwise, tnear and tfar not NaN.
+bool embree_accepts(const RTCRay& r) {
+    constexpr float kLarge = 1.844e18f;
+    for (float v : {r.org_x, r.org_y, r.org_z, r.dir_x, r.dir_y, r.dir_z})
+        if (!(std::abs(v) <= kLarge)) return false;
+    return !std::isnan(r.tnear) && !std::isnan(r.tfar);
+}
+
 }  // namespace
 
 struct RayTracer::Impl {
@@ -159,6 +167,11 @@ void RayTracer::all_hits(const V3d& o, const V3d& d, double tmin, double tmax, s
     rh.ray.time = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    // Embree asserts (Debian builds it with assertions on) that origin and direction are finite
+    // and below 1.844e18 in magnitude and that tnear/tfar are not NaN. Scene files bound every
+    // position far below that (common/limits.h); a ray that still breaks the rule (a NaN from a
+    // degenerate transform) sees no film instead of aborting the process.
+    if (!embree_accepts(rh.ray)) return;
     rtcIntersect1(m_impl->scene, &ctx.base, &rh);
     std::sort(out.begin(), out.end(),
               [](const SurfaceHit& a, const SurfaceHit& b) { return a.t < b.t || (a.t == b.t && a.film < b.film); });

@@ -106,6 +106,12 @@ BuiltScene build_scene(const SceneSettings& s, const AnimationFrame& frame);
 /// The scheme of a scene (its render settings' scheme, illuminant, observer, ior, threshold).
 std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const std::string& scheme_spec);
 
+/// A hash (16 hex digits, FNV-1a 64) of everything that decides a render's pixels: the effective
+/// scene (after overrides) without output names, threads and progress, plus `extra` (the
+/// animation options). Stored as plateau:settings_hash; a sequence re-renders frames whose hash
+/// differs.
+std::string settings_hash(const SceneSettings& s, const std::string& extra);
+
 /// Header metadata of a render: scheme, nodes, polarisation, seed, timings, version, scene.
 std::vector<io::ImageAttribute> render_metadata(const SceneSettings& s, const RenderResult& r);
 

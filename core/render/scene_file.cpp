@@ -1,13 +1,19 @@
 // Plateau — scene files: JSON text (a file, a preset or --set overrides) to SceneSettings.
 // Building what the settings describe is in scene_build.cpp.
+#include <algorithm>
+#include <cstdio>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "common/error.h"
 #include "common/json_reader.h"
+#include "common/limits.h"
 #include "common/parse.h"
+#include "common/version.h"
 #include "geometry/cluster_factory.h"
 #include "render/presets.h"
 #include "render/scene.h"
@@ -30,14 +36,29 @@ std::string resolve_path(const std::string& p, const std::string& base_dir) {
     return (fs::path(base_dir) / path).string();
 }
 
+/// A point of the scene: three numbers, each within ±limits::kMaxCoordinate.
+V3d point(JsonObject& o, const std::string& key, const V3d& fallback) {
+    const V3d p = v3(o.get_numbers(key, vec(fallback), 3));
+    for (double x : {p.x, p.y, p.z})
+        if (std::abs(x) > limits::kMaxCoordinate)
+            o.fail(key, format_shortest(x) + " is out of range [-" + format_shortest(limits::kMaxCoordinate) + ", " +
+                            format_shortest(limits::kMaxCoordinate) + "]");
+    return p;
+}
+
 void parse_camera(JsonObject o, CameraSettings& c) {
-    c.position = v3(o.get_numbers("position", vec(c.position), 3));
-    c.look_at = v3(o.get_numbers("look_at", vec(c.look_at), 3));
-    c.up = v3(o.get_numbers("up", vec(c.up), 3));
+    c.position = point(o, "position", c.position);
+    c.look_at = point(o, "look_at", c.look_at);
+    c.up = point(o, "up", c.up);
+    if ((c.look_at - c.position).length() == 0) o.fail("look_at", "is the camera position: the camera sees nothing");
+    if (c.up.length() == 0 || c.up.normalized().cross((c.look_at - c.position).normalized()).length() < 1e-9)
+        o.fail("up", "is zero or parallel to the viewing direction");
     c.fov_deg = o.get_number("fov_deg", c.fov_deg, 0, 180, true, true);
-    c.width = int(o.get_int("width", c.width, 1, 16384));
-    c.height = int(o.get_int("height", c.height, 1, 16384));
-    if (double(c.width) * c.height > 100e6) o.fail("width", "width x height exceeds 100 megapixels");
+    c.width = int(o.get_int("width", c.width, 1, limits::kMaxImageSide));
+    c.height = int(o.get_int("height", c.height, 1, limits::kMaxImageSide));
+    if (double(c.width) * c.height > limits::kMaxImagePixels)
+        o.fail("width", std::to_string(c.width) + " x " + std::to_string(c.height) + " exceeds " +
+                            format_shortest(limits::kMaxImagePixels / 1e6) + " megapixels");
     o.finish();
 }
 
@@ -53,7 +74,7 @@ void parse_cluster(JsonObject o, ClusterSettings& c, const std::string& base_dir
                            "); use \"file\" for a mesh");
     c.bodies = resolve_path(o.get_string("bodies", ""), base_dir);
     c.scale = o.get_number("scale", c.scale, 0, 1e6, true);
-    c.position = v3(o.get_numbers("position", vec(c.position), 3));
+    c.position = point(o, "position", c.position);
     c.pole = int(o.get_int("pole", c.pole, -1, 1000000));
     c.quaternion = [&] {
         const auto q =
@@ -87,7 +108,8 @@ void parse_thickness(JsonObject o, thickness::ThicknessParams& p, const std::str
             value = format_shortest((*v)[0].get<double>()) + ":" + format_shortest((*v)[1].get<double>()) + ":" +
                     format_shortest((*v)[2].get<double>());
         else
-            o.fail(key, "expected a number, boolean or [x, y, z], got " + v->dump());
+            o.fail(key, "expected a number, boolean or [x, y, z], got " +
+                            v->dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).substr(0, 60));
         text += (text.empty() ? "" : ",") + key + "=" + value;
     }
     o.finish();
@@ -114,7 +136,7 @@ void parse_room(JsonObject& o, RoomSettings& r) {
         if (!w->is_array()) o.fail("windows", "expected an array of windows");
         r.windows.clear();
         for (size_t i = 0; i < w->size(); ++i) {
-            JsonObject win((*w)[i], o.where("windows") + "[" + std::to_string(i) + "]", "");
+            JsonObject win((*w)[i], o.where("windows") + "[" + std::to_string(i) + "]", o.file());
             RoomSettings::Window x;
             x.wall = win.get_choice("wall", "back", {"back", "front", "left", "right"});
             x.u = win.get_number("u", 0, -1e6, 1e6);
@@ -153,10 +175,10 @@ void parse_render(JsonObject o, SceneSettings& s) {
                                           {"averaged", "tracked"}) == "tracked";
     if (o.has("incoherent_above_nm")) s.incoherent_above_nm = o.get_optional_number("incoherent_above_nm", 0, 1e9);
     r.throughput_cutoff = o.get_number("throughput_cutoff", r.throughput_cutoff, 0, 1);
-    r.samples_per_pixel = int(o.get_int("samples_per_pixel", r.samples_per_pixel, 1, 65536));
+    r.samples_per_pixel = int(o.get_int("samples_per_pixel", r.samples_per_pixel, 1, limits::kMaxSamplesPerPixel));
     r.threads = int(o.get_int("threads", r.threads, 0, 4096));
     r.seed = std::uint64_t(o.get_int("seed", long(r.seed), 0, (1L << 53)));
-    r.max_hits = int(o.get_int("max_hits", r.max_hits, 1, 65536));
+    r.max_hits = int(o.get_int("max_hits", r.max_hits, 1, limits::kMaxHitsPerRay));
     r.progress = o.get_bool("progress", r.progress);
     JsonObject sc = o.get_object("shortcuts");
     r.shortcuts.skip_misses = sc.get_bool("skip_misses", r.shortcuts.skip_misses);
@@ -174,6 +196,16 @@ void parse_output(JsonObject o, SceneSettings& s) {
     out.exr = o.get_string("exr", s.name + ".exr");
     out.png = o.get_string("png", s.name + ".png");
     out.ocio = o.get_string("ocio", out.ocio);
+    // Each name's extension must say what is written there (EXR, PNG, an OCIO config).
+    for (const auto& [key, name, ext] : {std::tuple{"exr", out.exr, ".exr"}, std::tuple{"png", out.png, ".png"},
+                                         std::tuple{"ocio", out.ocio, ".ocio"}}) {
+        if (name.empty()) continue;
+        std::string e = fs::path(name).extension().string();
+        std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (e != ext)
+            o.fail(key, "'" + name + "': expected a file name ending in " + ext +
+                            (e.empty() ? std::string(" (it has no extension)") : " (not " + e + ")"));
+    }
     s.render.aovs = o.get_strings("aovs", s.render.aovs);
     for (const auto& a : s.render.aovs)
         if (std::find(known_aovs().begin(), known_aovs().end(), a) == known_aovs().end()) {
@@ -192,7 +224,8 @@ void parse_output(JsonObject o, SceneSettings& s) {
             out.exposure_auto = false;
             out.exposure_stops = o.get_number("exposure", 0, -30, 30);
         } else
-            o.fail("exposure", "expected \"auto\" or a number of stops, got " + e->dump());
+            o.fail("exposure", "expected \"auto\" or a number of stops, got " +
+                                   e->dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).substr(0, 60));
     }
     o.finish();
 }
@@ -205,7 +238,9 @@ SceneSettings parse_scene(const std::string& text, const std::string& filename, 
     for (const auto& o : overrides) apply_json_override(doc, o);
     SceneSettings s;
     s.source = filename;
-    s.canonical_json = doc.dump();
+    // Depth is bounded by parse_json_text and apply_json_override, so this recursion is shallow;
+    // strings that are not UTF-8 (--set takes raw bytes) are shown with U+FFFD.
+    s.canonical_json = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     s.output.exposure_auto = true;
     JsonObject root(doc, "", filename);
     s.name = root.get_string("name", fs::path(filename).stem().string());
@@ -223,7 +258,11 @@ SceneSettings parse_scene(const std::string& text, const std::string& filename, 
     parse_output(root.get_object("output"), s);
     root.finish();
     // Validate the scheme now, so a bad scheme fails before anything is built.
-    make_scene_scheme(s, s.scheme);
+    const auto scheme = make_scene_scheme(s, s.scheme);
+    const auto* path = dynamic_cast<const spectral::SpectralPathScheme*>(scheme.get());
+    if (s.render.spectral && (!path || path->stochastic()))
+        throw Error(filename + ": output.spectral: needs a deterministic spectral-path scheme (render.scheme is " +
+                    s.scheme + ")");
     return s;
 }
 
@@ -271,6 +310,28 @@ std::string preset_text(const std::string& name) {
     std::string list;
     for (const auto& n : preset_names()) list += (list.empty() ? "" : ", ") + n;
     throw Error("--preset: '" + name + "': unknown preset (known: " + list + ")");
+}
+
+}  // namespace plateau::render
+
+namespace plateau::render {
+
+std::string settings_hash(const SceneSettings& s, const std::string& extra) {
+    nlohmann::json doc = nlohmann::json::parse(s.canonical_json, nullptr, false);
+    if (doc.is_object()) {
+        if (auto r = doc.find("render"); r != doc.end() && r->is_object()) r->erase("threads"), r->erase("progress");
+        if (auto o = doc.find("output"); o != doc.end() && o->is_object())
+            o->erase("exr"), o->erase("png"), o->erase("ocio");
+        doc.erase("name");
+    }
+    // Sorted keys (nlohmann's object is a std::map), so the order of keys in the file is irrelevant.
+    const std::string text = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n" + extra +
+                             "\nplateau " + PLATEAU_VERSION_STRING;
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
 }
 
 }  // namespace plateau::render

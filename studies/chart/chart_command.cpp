@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "common/error.h"
+#include "common/limits.h"
 #include "common/parse.h"
 #include "common/version.h"
 #include "figure.h"
@@ -166,7 +167,7 @@ void write_exr(const spectral::Chart& chart, const ChartOptions& o, const std::v
 
 int run_chart(const ChartOptions& o) {
     // Validate everything before computing or writing anything.
-    const auto thicknesses = parse_thickness_range(o.thickness, "--thickness");
+    const auto thicknesses = parse_thickness_range(o.thickness, "--thickness", limits::kMaxChartThicknesses);
     const auto angles = parse_angles_deg(o.angles, "--angles");
     const auto schemes = spectral::split_scheme_list(o.schemes, "--schemes");
     const auto options = parse_scheme_options(o.scheme);
@@ -179,7 +180,6 @@ int run_chart(const ChartOptions& o) {
             throw Error("--exposure: '" + o.exposure + "': must be 'auto' or in [-30, 30] stops");
     }
     const auto [width, height] = parse_size(o.size, "--size", {200, 200}, {8000, 8000});
-    if (thicknesses.size() > 200000) throw Error("--thickness: '" + o.thickness + "': more than 200000 samples");
     if (o.csv.empty() && o.png.empty() && o.exr.empty())
         throw Error("no output requested: give at least one of --csv, --png, --exr");
     for (auto [path, what] : {std::pair{o.csv, "--csv"}, std::pair{o.png, "--png"}, std::pair{o.exr, "--exr"}})
@@ -202,9 +202,11 @@ int run_chart(const ChartOptions& o) {
         used_exposure = io::auto_exposure_to_unit(ref.empty() ? lin : ref);
     }
 
+    io::OutputGroup group;  // CSV, EXR and PNG appear together or not at all
     if (!o.csv.empty()) io::write_text_file(o.csv, spectral::chart_csv(chart));
     if (!o.exr.empty()) write_exr(chart, o, lin);
     if (!o.png.empty()) write_png(chart, o, used_exposure, exposure_auto, lin, width, height);
+    group.commit();
 
     std::printf("chart: %zu rows x %zu thicknesses (%s)\n", chart.rows.size(), thicknesses.size(),
                 chart.method.c_str());

@@ -2,16 +2,21 @@
 // own folder under studies/ (see cli/command.h).
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <new>
 #include <string>
 
 #include "cli/commands.h"
 #include "cli/mpi_session.h"
 #include "common/error.h"
 #include "common/version.h"
+#include "io/atomic_file.h"
 
 int main(int argc, char** argv) {
     using namespace plateau;
     cli::mpi::init(&argc, &argv);
+    // SIGINT/SIGTERM remove the temporary files of outputs being written, then end the process.
+    io::install_signal_cleanup();
     // Under MPI only rank 0 reports; the others keep stderr for their errors.
     if (cli::mpi::active() && !cli::mpi::is_root()) std::freopen("/dev/null", "w", stdout);
     CLI::App app{
@@ -59,12 +64,12 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         std::string where = "plateau";
         for (const auto* sub : app.get_subcommands()) where += " " + sub->get_name();
-        std::fprintf(stderr, "%s: error: %s\n", where.c_str(), e.what());
+        std::fprintf(stderr, "%s: error: %s\n", where.c_str(), one_line(e.what()).c_str());
         if (app.get_subcommands().empty()) std::fprintf(stderr, "Run 'plateau --help' for the list of subcommands.\n");
         return cli::kExitUsage;
     } catch (const Error& e) {
         // Raised by an option callback.
-        std::fprintf(stderr, "plateau: error: %s\n", e.what());
+        std::fprintf(stderr, "plateau: error: %s\n", one_line(e.what()).c_str());
         return cli::kExitUsage;
     }
 
@@ -82,6 +87,16 @@ int main(int argc, char** argv) {
         return status;
     } catch (const Error& e) {
         cli::mpi::fail(where, e.what(), cli::kExitUsage);
+    } catch (const std::bad_alloc&) {
+        cli::mpi::fail(where,
+                       "out of memory: the job needs more memory than this machine has available (reduce the image "
+                       "size, samples, AOVs or spectral channels)",
+                       cli::kExitUsage);
+    } catch (const std::filesystem::filesystem_error& e) {
+        // The file system refused a name or an operation (name too long, permission denied, ...).
+        std::string msg = e.code().message();
+        if (!e.path1().empty()) msg = e.path1().string() + ": " + msg;
+        cli::mpi::fail(where, msg, cli::kExitUsage);
     } catch (const std::exception& e) {
         cli::mpi::fail(where, std::string("internal error: ") + e.what(), 1);
     }

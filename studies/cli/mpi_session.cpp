@@ -1,8 +1,11 @@
 #include "cli/mpi_session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+
+#include "common/error.h"
 
 #ifdef PLATEAU_HAVE_MPI
 // The C API only: skip Open MPI's / MPICH's deprecated C++ bindings.
@@ -58,7 +61,7 @@ std::string rank_tag() {
 }
 
 void fail(const std::string& where, const std::string& message, int status) {
-    std::fprintf(stderr, "%s%s: error: %s\n", where.c_str(), rank_tag().c_str(), message.c_str());
+    std::fprintf(stderr, "%s%s: error: %s\n", where.c_str(), rank_tag().c_str(), one_line(message).c_str());
     std::fflush(stderr);
 #ifdef PLATEAU_HAVE_MPI
     if (g_active && g_size > 1) MPI_Abort(MPI_COMM_WORLD, status);
@@ -79,23 +82,50 @@ template <>
 MPI_Datatype mpi_type<double>() {
     return MPI_DOUBLE;
 }
+template <>
+MPI_Datatype mpi_type<std::int64_t>() {
+    return MPI_INT64_T;
+}
+
+// Messages of any length: MPI counts are int, so a buffer travels as its 64-bit length and
+// then in pieces of at most kChunk elements (a 4K spectral render with AOVs is ~3.4e9 floats).
+// PLATEAU_TEST_MPI_CHUNK makes the pieces small, so tests cross piece boundaries on small images.
+const std::int64_t kChunk = [] {
+    const char* v = std::getenv("PLATEAU_TEST_MPI_CHUNK");
+    const long long n = v ? std::atoll(v) : 0;
+    return n > 0 ? std::int64_t(n) : std::int64_t(1) << 28;
+}();
+
+template <class T>
+void send_all(const std::vector<T>& data, int to, int tag) {
+    const std::int64_t n = std::int64_t(data.size());
+    MPI_Send(&n, 1, MPI_INT64_T, to, tag, MPI_COMM_WORLD);
+    for (std::int64_t at = 0; at < n; at += kChunk)
+        MPI_Send(data.data() + at, int(std::min(kChunk, n - at)), mpi_type<T>(), to, tag, MPI_COMM_WORLD);
+}
+
+template <class T>
+void recv_all(std::vector<T>& out, int from, int tag, size_t offset) {
+    std::int64_t n = 0;
+    MPI_Recv(&n, 1, MPI_INT64_T, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    out.resize(offset + size_t(n));
+    for (std::int64_t at = 0; at < n; at += kChunk)
+        MPI_Recv(out.data() + offset + at, int(std::min(kChunk, n - at)), mpi_type<T>(), from, tag, MPI_COMM_WORLD,
+                 MPI_STATUS_IGNORE);
+}
 #endif
 
 template <class T>
 std::vector<T> gather(const std::vector<T>& mine) {
 #ifdef PLATEAU_HAVE_MPI
     if (g_active && g_size > 1) {
-        const int n = int(mine.size());
-        std::vector<int> counts(static_cast<size_t>(g_size), 0), displs(static_cast<size_t>(g_size), 0);
-        MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-        std::vector<T> all;
-        if (g_rank == 0) {
-            long total = 0;
-            for (int r = 0; r < g_size; ++r) displs[size_t(r)] = int(total), total += counts[size_t(r)];
-            all.resize(size_t(total));
+        constexpr int kTag = 7001;
+        if (g_rank != 0) {
+            send_all(mine, 0, kTag);
+            return {};
         }
-        MPI_Gatherv(mine.data(), n, mpi_type<T>(), all.data(), counts.data(), displs.data(), mpi_type<T>(), 0,
-                    MPI_COMM_WORLD);
+        std::vector<T> all = mine;
+        for (int r = 1; r < g_size; ++r) recv_all(all, r, kTag, all.size());
         return all;
     }
 #endif
@@ -105,12 +135,11 @@ std::vector<T> gather(const std::vector<T>& mine) {
 
 std::vector<float> gather_floats(const std::vector<float>& mine) { return gather(mine); }
 std::vector<double> gather_doubles(const std::vector<double>& mine) { return gather(mine); }
+std::vector<std::int64_t> gather_int64s(const std::vector<std::int64_t>& mine) { return gather(mine); }
 
 void send_floats(const std::vector<float>& data, int to, int tag) {
 #ifdef PLATEAU_HAVE_MPI
-    const long n = long(data.size());
-    MPI_Send(&n, 1, MPI_LONG, to, tag, MPI_COMM_WORLD);
-    MPI_Send(data.data(), int(n), MPI_FLOAT, to, tag, MPI_COMM_WORLD);
+    send_all(data, to, tag);
 #else
     (void)data, (void)to, (void)tag;
 #endif
@@ -119,10 +148,25 @@ void send_floats(const std::vector<float>& data, int to, int tag) {
 std::vector<float> recv_floats(int from, int tag) {
     std::vector<float> out;
 #ifdef PLATEAU_HAVE_MPI
-    long n = 0;
-    MPI_Recv(&n, 1, MPI_LONG, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    out.resize(size_t(n));
-    MPI_Recv(out.data(), int(n), MPI_FLOAT, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    recv_all(out, from, tag, 0);
+#else
+    (void)from, (void)tag;
+#endif
+    return out;
+}
+
+void send_int64s(const std::vector<std::int64_t>& data, int to, int tag) {
+#ifdef PLATEAU_HAVE_MPI
+    send_all(data, to, tag);
+#else
+    (void)data, (void)to, (void)tag;
+#endif
+}
+
+std::vector<std::int64_t> recv_int64s(int from, int tag) {
+    std::vector<std::int64_t> out;
+#ifdef PLATEAU_HAVE_MPI
+    recv_all(out, from, tag, 0);
 #else
     (void)from, (void)tag;
 #endif
@@ -133,10 +177,11 @@ std::vector<std::int64_t> broadcast(const std::vector<std::int64_t>& from_root) 
     std::vector<std::int64_t> v = from_root;
 #ifdef PLATEAU_HAVE_MPI
     if (g_active && g_size > 1) {
-        long n = long(v.size());
-        MPI_Bcast(&n, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+        std::int64_t n = std::int64_t(v.size());
+        MPI_Bcast(&n, 1, MPI_INT64_T, 0, MPI_COMM_WORLD);
         v.resize(size_t(n));
-        MPI_Bcast(v.data(), int(n), MPI_INT64_T, 0, MPI_COMM_WORLD);
+        for (std::int64_t at = 0; at < n; at += kChunk)
+            MPI_Bcast(v.data() + at, int(std::min(kChunk, n - at)), MPI_INT64_T, 0, MPI_COMM_WORLD);
     }
 #endif
     return v;

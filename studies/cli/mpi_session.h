@@ -29,13 +29,17 @@ std::string rank_tag();
 /// under MPI with more than one rank, std::exit(status) otherwise.
 [[noreturn]] void fail(const std::string& where, const std::string& message, int status);
 
-/// Rank 0 receives `count` floats from every rank (in rank order, its own first); other ranks
-/// send theirs. Returns the concatenation on rank 0 (empty elsewhere).
+/// Rank 0 receives every rank's values (in rank order, its own first); other ranks send theirs.
+/// Returns the concatenation on rank 0 (empty elsewhere). Lengths travel as 64-bit counts and
+/// the data in pieces of 2^28 elements, so no buffer is too large for MPI's int counts.
 std::vector<float> gather_floats(const std::vector<float>& mine);
 std::vector<double> gather_doubles(const std::vector<double>& mine);
-/// Point-to-point: rank `to` receives what rank `from` sends (tag by purpose).
+std::vector<std::int64_t> gather_int64s(const std::vector<std::int64_t>& mine);
+/// Point-to-point: rank `to` receives what rank `from` sends (tag by purpose), any length.
 void send_floats(const std::vector<float>& data, int to, int tag);
 std::vector<float> recv_floats(int from, int tag);
+void send_int64s(const std::vector<std::int64_t>& data, int to, int tag);
+std::vector<std::int64_t> recv_int64s(int from, int tag);
 /// Rank 0's value of a list of integers on every rank.
 std::vector<std::int64_t> broadcast(const std::vector<std::int64_t>& from_root);
 /// Wall-clock seconds (MPI_Wtime under MPI).

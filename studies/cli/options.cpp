@@ -1,6 +1,7 @@
 #include "cli/options.h"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 
 #include "common/error.h"
 #include "common/parse.h"
@@ -11,7 +12,7 @@ namespace plateau::cli {
 namespace {
 double in_range(const std::string& text, const std::string& what, double lo, double hi, const char* unit) {
     const double v = parse_double(text, what);
-    if (v < lo || v > hi)
+    if (!(v >= lo && v <= hi))
         throw Error(what + ": '" + text + "': must be in [" + format_shortest(lo) + ", " + format_shortest(hi) + "] " +
                     unit);
     return v;
@@ -26,7 +27,7 @@ std::vector<double> parse_angles_deg(const std::string& text, const std::string&
     std::vector<double> out;
     for (const auto& item : split_list(text, what)) {
         const double v = parse_double(item, what);
-        if (v < 0 || v > 90) throw Error(what + ": '" + item + "': angle must be in [0, 90] degrees");
+        if (!(v >= 0 && v <= 90)) throw Error(what + ": '" + item + "': angle must be in [0, 90] degrees");
         out.push_back(v);
     }
     return out;
@@ -36,10 +37,14 @@ double parse_thickness_nm(const std::string& text, const std::string& what) {
     return in_range(text, what, 0.0, 1e6, "nm");
 }
 
-std::vector<double> parse_thickness_range(const std::string& text, const std::string& what) {
+std::vector<double> parse_thickness_range(const std::string& text, const std::string& what, size_t max_values) {
     const Range r = parse_range(text, what);
     if (r.start < 0) throw Error(what + ": '" + text + "': thickness must be >= 0 nm");
     if (r.stop > 1e6) throw Error(what + ": '" + text + "': thickness must be <= 1e6 nm");
+    // Counted before the values are made: 0:1e6:1e-2 would be 1e8 of them.
+    if (const double n = std::floor((r.stop - r.start) / r.step) + 1; n > double(max_values))
+        throw Error(what + ": '" + text + "': " + format_shortest(n) + " thicknesses; at most " +
+                    std::to_string(max_values) + " are accepted");
     return r.values();
 }
 
@@ -80,6 +85,21 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& what,
     return {static_cast<int>(w), static_cast<int>(h)};
 }
 
-void check_output_path(const std::string& path, const std::string& what) { io::check_writable_destination(path, what); }
+std::vector<std::string> output_extensions(const std::string& what) {
+    // What each output option writes, hence the extension its file name must have.
+    static const std::pair<const char*, std::vector<std::string>> table[] = {
+        {"--csv", {".csv"}},           {"--json", {".json"}}, {"--png", {".png"}}, {"--screenshot", {".png"}},
+        {"--exr", {".exr"}},           {"--vtp", {".vtp"}},   {"--export", {".vtp"}}, {"--off", {".off"}},
+        {"--ply", {".ply"}},           {"--obj", {".obj"}},   {"output.exr", {".exr"}}, {"output.png", {".png"}},
+        {"output.ocio", {".ocio"}},    {"-o/--output", {".exr", ".png"}},
+    };
+    for (const auto& [name, exts] : table)
+        if (what == name) return exts;
+    return {};
+}
+
+void check_output_path(const std::string& path, const std::string& what) {
+    io::check_writable_destination(path, what, output_extensions(what));
+}
 
 }  // namespace plateau::cli

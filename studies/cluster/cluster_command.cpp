@@ -13,6 +13,7 @@
 #include "cli/options.h"
 #include "cluster/cluster_options.h"
 #include "common/error.h"
+#include "io/atomic_file.h"
 #include "common/parse.h"
 #include "geometry/cluster.h"
 #include "geometry/mesh_io.h"
@@ -247,6 +248,7 @@ int run_export(const ExportOptions& o) {
 
     const std::string summary =
         std::to_string(mesh.triangle_count()) + " triangles, " + std::to_string(c->films().size()) + " films";
+    io::OutputGroup group;  // every requested file, or none
     if (!o.vtp.empty()) {
         viz::VtpOptions vo;
         vo.ascii = o.ascii;
@@ -276,6 +278,7 @@ int run_export(const ExportOptions& o) {
         geometry::write_obj(o.obj, mesh);
         std::printf("wrote %s: %s, %zu vertices with normals\n", o.obj.c_str(), summary.c_str(), mesh.vertex_count());
     }
+    group.commit();
     if (c->as_analytic())
         std::printf(
             "tessellation   resolution %d: triangle centroids within %.3g of the exact films (%.3g of the cluster "

@@ -49,7 +49,7 @@ int run_images(const ImagesOptions& o) {
     const auto schemes = spectral::split_scheme_list(o.schemes, "--schemes");
     for (const auto& spec : schemes) render::make_scene_scheme(s, spec);  // validate all first
     for (auto [p, what] : {std::pair{o.csv, "--csv"}, std::pair{o.json, "--json"}, std::pair{o.png, "--png"}})
-        if (!p.empty()) io::check_writable_destination(p, what);
+        if (!p.empty()) check_output_path(p, what);
     if (!o.heatmaps.empty()) {
         std::error_code ec;
         fs::create_directories(o.heatmaps, ec);

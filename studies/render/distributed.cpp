@@ -36,25 +36,22 @@ render::RenderResult render_distributed(const render::CameraSettings& camera, co
             for (const auto& a : r.aovs) mine.push_back(a.second[p]);
             for (size_t k = 0; k < ns; ++k) mine.push_back(r.spectral[p * ns + k]);
         });
-    mine.push_back(float(r.timings.film_hits));
-    mine.push_back(float(r.timings.terminated_early));
     const std::vector<float> all = mpi::gather_floats(mine);
+    // The counters travel as integers (a float is exact only to 2^24 hits).
+    const std::vector<std::int64_t> counts = mpi::gather_int64s({r.timings.film_hits, r.timings.terminated_early});
     if (mpi::is_root()) {
         size_t i = 0;
-        long long hits = 0, early = 0;
-        for (int k = 0; k < mpi::size(); ++k) {
+        for (int k = 0; k < mpi::size(); ++k)
             for (long t = k; t < grid.count(); t += mpi::size())
                 grid.for_each_pixel(t, [&](size_t p) {
                     for (int c = 0; c < 3; ++c) r.xyz[3 * p + size_t(c)] = all[i++];
                     for (auto& a : r.aovs) a.second[p] = all[i++];
                     for (size_t s = 0; s < ns; ++s) r.spectral[p * ns + s] = all[i++];
                 });
-            hits += (long long)all[i++];
-            early += (long long)all[i++];
-        }
-        PLATEAU_CHECK(i == all.size());
-        r.timings.film_hits = hits;
-        r.timings.terminated_early = early;
+        PLATEAU_CHECK(i == all.size() && counts.size() == 2 * size_t(mpi::size()));
+        r.timings.film_hits = r.timings.terminated_early = 0;
+        for (size_t k = 0; k < counts.size(); k += 2)
+            r.timings.film_hits += counts[k], r.timings.terminated_early += counts[k + 1];
     }
     const double t2 = mpi::wtime();
     r.timings.render_s = t2 - t0;
@@ -67,11 +64,15 @@ std::vector<float> pack_render(const render::RenderResult& r) {
     for (const auto& a : r.aovs) out.insert(out.end(), a.second.begin(), a.second.end());
     out.insert(out.end(), r.spectral.begin(), r.spectral.end());
     out.push_back(float(r.timings.render_s));
-    out.push_back(float(r.timings.film_hits));
     return out;
 }
 
-render::RenderResult unpack_render(const std::vector<float>& d, const render::RenderResult& shape) {
+std::vector<std::int64_t> pack_counters(const render::RenderResult& r) {
+    return {r.timings.film_hits, r.timings.terminated_early, r.timings.rays};
+}
+
+render::RenderResult unpack_render(const std::vector<float>& d, const std::vector<std::int64_t>& counters,
+                                   const render::RenderResult& shape) {
     render::RenderResult r = shape;
     size_t i = 0;
     for (auto& v : r.xyz) v = d[i++];
@@ -79,8 +80,10 @@ render::RenderResult unpack_render(const std::vector<float>& d, const render::Re
         for (auto& v : a.second) v = d[i++];
     for (auto& v : r.spectral) v = d[i++];
     r.timings.render_s = d[i++];
-    r.timings.film_hits = (long long)d[i++];
-    PLATEAU_CHECK(i == d.size());
+    PLATEAU_CHECK(i == d.size() && counters.size() == 3);
+    r.timings.film_hits = counters[0];
+    r.timings.terminated_early = counters[1];
+    r.timings.rays = counters[2];
     return r;
 }
 

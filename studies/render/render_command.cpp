@@ -1,19 +1,24 @@
 // plateau render — render a scene file or a preset: EXR (scene-linear + AOVs), PNG (OCIO sRGB
 // display), optionally the OCIO config.
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <variant>
 
 #include "cli/commands.h"
 #include "cli/mpi_session.h"
 #include "cli/options.h"
 #include "common/error.h"
+#include "common/limits.h"
 #include "common/parse.h"
 #include "geometry/cluster.h"
 #include "io/atomic_file.h"
+#include "io/image_io.h"
 #include "io/ocio.h"
 #include "render/distributed.h"
 #include "render/scene.h"
@@ -25,11 +30,12 @@ namespace fs = std::filesystem;
 namespace {
 
 struct RenderOptions {
-    std::string scene, preset, out_dir = ".", scheme, size;
+    std::string scene, preset, out_dir = ".", output, scheme, size;
     std::vector<std::string> sets;
     int threads = -1;
     bool print_scene = false, list_presets = false, quiet = false;
     int frames = 0;
+    bool frames_given = false;
     std::string rotate_per_frame;
     double drift = 0;
     bool overwrite = false;
@@ -69,6 +75,56 @@ std::string in_dir(const std::string& dir, const std::string& file) {
     return (fs::path(dir) / file).string();
 }
 
+std::string lower_extension(const std::string& path) {
+    std::string e = fs::path(path).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+    return e;
+}
+
+/// The output directory of --out: created when missing, and removed again (with the parents it
+/// created) when the command fails before anything was written into it.
+class OutputDirectory {
+public:
+    explicit OutputDirectory(const std::string& dir) {
+        if (dir.empty() || dir == ".") return;
+        std::vector<fs::path> missing;
+        for (fs::path p = fs::path(dir); !p.empty() && !fs::exists(p); p = p.parent_path()) missing.push_back(p);
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        if (ec) throw Error("--out: '" + dir + "': cannot create the directory: " + ec.message());
+        m_created = std::move(missing);
+    }
+    ~OutputDirectory() {
+        if (m_kept) return;
+        std::error_code ec;
+        for (const auto& p : m_created) fs::remove(p, ec);  // only removes empty directories
+    }
+    OutputDirectory(const OutputDirectory&) = delete;
+    OutputDirectory& operator=(const OutputDirectory&) = delete;
+    void keep() { m_kept = true; }
+
+private:
+    std::vector<fs::path> m_created;  // innermost first
+    bool m_kept = false;
+};
+
+/// Why a frame of a sequence must be rendered ("" when its files are finished and current).
+std::string frame_status(const std::vector<std::string>& files, const std::string& hash) {
+    for (const auto& p : files) {
+        if (!fs::exists(p)) return "missing";
+        io::FloatImage img;
+        try {
+            img = io::read_image(p);  // reads every pixel: a truncated file fails here
+        } catch (const Error&) {
+            return "incomplete";
+        }
+        const io::ImageAttribute* a = img.attribute("plateau:settings_hash");
+        if (!a || !std::holds_alternative<std::string>(a->value) || std::get<std::string>(a->value) != hash)
+            return "settings";
+    }
+    return "";
+}
+
 int run_render(const RenderOptions& o) {
     if (o.list_presets) {
         for (const auto& n : render::preset_names()) std::printf("%s\n", n.c_str());
@@ -78,7 +134,7 @@ int run_render(const RenderOptions& o) {
     if (!o.scheme.empty()) sets.push_back("render.scheme=" + o.scheme);
     if (o.threads >= 0) sets.push_back("render.threads=" + std::to_string(o.threads));
     if (!o.size.empty()) {
-        const auto [width, height] = parse_size(o.size, "--size", {1, 1}, {16384, 16384});
+        const auto [width, height] = parse_size(o.size, "--size", {1, 1}, {limits::kMaxImageSide, limits::kMaxImageSide});
         sets.push_back("camera.width=" + std::to_string(width));
         sets.push_back("camera.height=" + std::to_string(height));
     }
@@ -88,40 +144,74 @@ int run_render(const RenderOptions& o) {
         std::printf("%s\n", render::preset_text(o.preset).c_str());
         return 0;
     }
+    // --out is a directory; a name that looks like an image file is a mistyped -o.
+    if (!o.out_dir.empty() && o.out_dir != "." && !fs::is_directory(o.out_dir)) {
+        const std::string e = lower_extension(o.out_dir);
+        for (const char* image : {".exr", ".png", ".jpg", ".jpeg", ".tif", ".tiff", ".hdr", ".ocio"})
+            if (e == image)
+                throw Error("--out: '" + o.out_dir +
+                            "': --out names a directory for the outputs; to name the image file, use -o " +
+                            o.out_dir);
+        if (fs::exists(o.out_dir)) throw Error("--out: '" + o.out_dir + "': exists and is not a directory");
+    }
     render::SceneSettings s = render::load_scene_or_preset(o.scene, o.preset, sets);
-    if (!o.out_dir.empty() && o.out_dir != ".") {
-        std::error_code ec;
-        fs::create_directories(o.out_dir, ec);
-        if (ec) throw Error("--out: '" + o.out_dir + "': cannot create the directory: " + ec.message());
+    if (!o.output.empty()) {
+        // -o NAME.exr: the EXR there and the PNG beside it (NAME.png); -o NAME.png the other way
+        // round. An output the scene turned off ("") stays off.
+        check_output_path(o.output, "-o/--output");
+        const bool exr_named = lower_extension(o.output) == ".exr";
+        const std::string other = fs::path(o.output).replace_extension(exr_named ? ".png" : ".exr").string();
+        const std::string exr = exr_named ? o.output : other, png = exr_named ? other : o.output;
+        s.output.exr = s.output.exr.empty() && !exr_named ? "" : exr;
+        s.output.png = s.output.png.empty() && exr_named ? "" : png;
     }
     s.output.exr = in_dir(o.out_dir, s.output.exr);
     s.output.png = in_dir(o.out_dir, s.output.png);
     s.output.ocio = in_dir(o.out_dir, s.output.ocio);
     if (s.output.exr.empty() && s.output.png.empty())
         throw Error("the scene writes no image: set output.exr and/or output.png (e.g. --set output.png=out.png)");
+
+    if (o.frames_given && (o.frames < 1 || o.frames > limits::kMaxFrames))
+        throw Error("--frames: '" + std::to_string(o.frames) + "': must be in [1, " +
+                    std::to_string(limits::kMaxFrames) + "]");
+    if (!std::isfinite(o.drift)) throw Error("--drift: must be a finite number");
+    const auto per_frame = parse_rotation_per_frame(o.rotate_per_frame);
+    if (!o.frames_given && (!o.rotate_per_frame.empty() || o.drift != 0))
+        throw Error("--rotate4d-per-frame and --drift need --frames N");
+    // Every name, as it will be written (with frame numbers for a sequence).
+    for (auto [p, what] : {std::pair{s.output.exr, "output.exr"}, std::pair{s.output.png, "output.png"},
+                           std::pair{s.output.ocio, "output.ocio"}}) {
+        if (p.empty()) continue;
+        const std::string name = o.frames_given && std::string(what) != "output.ocio" ? frame_path(p, 0) : p;
+        io::check_output_name(name, what, output_extensions(what));
+    }
+    const auto scheme = render::make_scene_scheme(s, s.scheme);
+    const bool distributed = mpi::active() && mpi::size() > 1;
+    limits::check_memory(render::render_memory_bytes(s.camera.width, s.camera.height, s.render, scheme->node_count(),
+                                                     distributed && mpi::is_root()),
+                         "the render (" + std::to_string(s.camera.width) + "x" + std::to_string(s.camera.height) +
+                             (s.render.spectral ? ", " + std::to_string(scheme->node_count()) + " spectral channels"
+                                                : std::string()) +
+                             (s.render.aovs.empty() ? std::string() : ", AOVs") + ")");
+    OutputDirectory out_dir(mpi::is_root() ? o.out_dir : "");
     for (auto [p, what] : {std::pair{s.output.exr, "output.exr"}, std::pair{s.output.png, "output.png"},
                            std::pair{s.output.ocio, "output.ocio"}})
         if (!p.empty()) io::check_writable_destination(p, what);
-
-    if (o.frames < 0 || o.frames > 100000)
-        throw Error("--frames: '" + std::to_string(o.frames) + "': must be in [0, 100000]");
-    if (!std::isfinite(o.drift)) throw Error("--drift: must be a finite number");
-    const auto per_frame = parse_rotation_per_frame(o.rotate_per_frame);
-    if (o.frames == 0 && (!o.rotate_per_frame.empty() || o.drift != 0))
-        throw Error("--rotate4d-per-frame and --drift need --frames N");
     if (mpi::active() && !mpi::is_root()) s.render.progress = false;
 
     const auto t0 = std::chrono::steady_clock::now();
     const render::BuiltScene built = render::build_scene(s);
-    const auto scheme = render::make_scene_scheme(s, s.scheme);
     const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    if (o.frames == 0) {
+    if (!o.frames_given) {
         DistributedStats ds;
         const render::RenderResult r = render_distributed(s.camera, built.scene(), *scheme, s.render, &ds);
         if (!mpi::is_root()) return 0;
         const auto t1 = std::chrono::steady_clock::now();
-        const double exposure = render::write_render_outputs(r, s.output, render::render_metadata(s, r));
+        auto meta = render::render_metadata(s, r);
+        meta.push_back({"plateau:settings_hash", render::settings_hash(s, "")});
+        const double exposure = render::write_render_outputs(r, s.output, meta);
+        out_dir.keep();
         const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
         std::printf("rendered %s: %s, %dx%d, %d spp, scheme %s (%zu nodes), polarisation %s\n", s.name.c_str(),
                     built.cluster->description().c_str(), r.width, r.height, s.render.samples_per_pixel,
@@ -141,26 +231,39 @@ int run_render(const RenderOptions& o) {
         return 0;
     }
 
-    // A sequence. A frame is finished when every requested file of it exists (each is renamed
-    // into place only when complete); finished frames are skipped unless --overwrite.
+    // A sequence. A frame is finished when every requested file of it is complete (it reads back
+    // whole) and was made with the same settings (plateau:settings_hash); other frames are
+    // rendered, and all of them with --overwrite.
+    const std::string hash =
+        render::settings_hash(s, "rotate4d_per_frame=" + o.rotate_per_frame + ";drift=" + format_g17(o.drift));
     std::vector<std::int64_t> todo;
+    int missing = 0, incomplete = 0, stale = 0;
     if (mpi::is_root()) {
         for (int f = 0; f < o.frames; ++f) {
-            bool done = !o.overwrite;
+            std::vector<std::string> files;
             for (const auto& p : {s.output.exr, s.output.png})
-                if (!p.empty() && !fs::exists(frame_path(p, f))) done = false;
-            if (!done) todo.push_back(f);
+                if (!p.empty()) files.push_back(frame_path(p, f));
+            const std::string why = o.overwrite ? "overwrite" : frame_status(files, hash);
+            if (why.empty()) continue;
+            todo.push_back(f);
+            missing += why == "missing", incomplete += why == "incomplete", stale += why == "settings";
         }
     }
     todo = mpi::broadcast(todo);
+    out_dir.keep();
     if (!s.output.ocio.empty() && mpi::is_root()) io::write_ocio_config(s.output.ocio);
     const int K = mpi::active() ? mpi::size() : 1, me = mpi::active() ? mpi::rank() : 0;
-    if (mpi::is_root())
-        std::printf(
-            "sequence %s: %d frames (%zu to render, %d already finished), rotate4d per frame %s, drift %g; %d "
-            "rank(s)\n",
-            s.name.c_str(), o.frames, todo.size(), o.frames - int(todo.size()),
-            o.rotate_per_frame.empty() ? "none" : o.rotate_per_frame.c_str(), o.drift, K);
+    const int reused = o.frames - int(todo.size());
+    if (mpi::is_root()) {
+        std::string why;
+        for (auto [n, what] : {std::pair{missing, "missing"}, std::pair{incomplete, "incomplete"},
+                               std::pair{stale, "made with other settings"}})
+            if (n > 0) why += (why.empty() ? ": " : ", ") + std::to_string(n) + " " + what;
+        if (o.overwrite && !todo.empty()) why = ": --overwrite";
+        std::printf("sequence %s: %d frames (%zu to render%s; %d reused), rotate4d per frame %s, drift %g; %d rank(s)\n",
+                    s.name.c_str(), o.frames, todo.size(), why.c_str(), reused,
+                    o.rotate_per_frame.empty() ? "none" : o.rotate_per_frame.c_str(), o.drift, K);
+    }
     double render_total = 0, comm_bytes = 0;
     const auto write_frame = [&](int f, const render::RenderResult& r) {
         render::OutputSettings out = s.output;
@@ -171,6 +274,7 @@ int run_render(const RenderOptions& o) {
         meta.push_back({"plateau:frame", f + 1});
         meta.push_back({"plateau:frames", o.frames});
         meta.push_back({"plateau:rotate4d_per_frame", o.rotate_per_frame});
+        meta.push_back({"plateau:settings_hash", hash});
         render::write_render_outputs(r, out, meta);
         std::printf("  frame %4d/%d: render %.3f s -> %s\n", f + 1, o.frames, r.timings.render_s,
                     (out.exr.empty() ? out.png : out.exr).c_str());
@@ -191,21 +295,26 @@ int run_render(const RenderOptions& o) {
             r = render::render_image(s.camera, frame_scene.scene(), *scheme, rs);
         }
         if (!mpi::is_root()) {
-            if (mine < todo.size()) mpi::send_floats(pack_render(r), 0, 100);
+            if (mine < todo.size()) {
+                mpi::send_floats(pack_render(r), 0, 100);
+                mpi::send_int64s(pack_counters(r), 0, 101);
+            }
             continue;
         }
         write_frame(int(todo[mine]), r);
         render_total += r.timings.render_s;
         for (int k = 1; k < K && round * size_t(K) + size_t(k) < todo.size(); ++k) {
             const std::vector<float> data = mpi::recv_floats(k, 100);
+            const std::vector<std::int64_t> counters = mpi::recv_int64s(k, 101);
             comm_bytes += double(data.size()) * sizeof(float);
-            const render::RenderResult other = unpack_render(data, r);
+            const render::RenderResult other = unpack_render(data, counters, r);
             render_total += other.timings.render_s;
             write_frame(int(todo[round * size_t(K) + size_t(k)]), other);
         }
     }
     if (mpi::is_root()) {
-        std::printf("  done: %zu frames, render time %.3f s summed over ranks", todo.size(), render_total);
+        std::printf("  done: %zu frames rendered, %d reused, render time %.3f s summed over ranks", todo.size(), reused,
+                    render_total);
         if (K > 1)
             std::printf(", %.1f MB sent to rank 0 (%.1f MB per frame)", comm_bytes / 1e6,
                         todo.size() > 0 ? comm_bytes / 1e6 / double(todo.size()) : 0.0);
@@ -225,17 +334,24 @@ void register_render(CLI::App& root, Action& chosen) {
     sub->add_option("--scheme", o->scheme, "shorthand for --set render.scheme=SCHEME");
     sub->add_option("--size", o->size, "shorthand for camera.width/height, WIDTHxHEIGHT");
     sub->add_option("--threads", o->threads, "shorthand for --set render.threads=N (0 = all cores)");
+    sub->add_option("-o,--output", o->output,
+                    "the image file: NAME.exr (the PNG is written beside it as NAME.png) or NAME.png");
     sub->add_option("--out", o->out_dir, "directory for relative output names (created if missing)")
         ->capture_default_str();
     sub->add_flag("--print-preset", o->print_scene, "print the preset's scene file and exit");
     sub->add_flag("--list-presets", o->list_presets, "list the presets and exit");
     sub->add_flag("--quiet", o->quiet, "no progress bar");
-    sub->add_option("--frames", o->frames, "render a sequence of N frames (NAME.0001.exr ...), skipping finished ones");
+    auto* frames = sub->add_option(
+        "--frames", o->frames,
+        "render a sequence of N frames (NAME.0001.exr ...), reusing frames finished with the same settings");
     sub->add_option("--rotate4d-per-frame", o->rotate_per_frame,
                     "4D rotation added per frame, PLANE:DEG,... (planes xy, xz, xw, yz, yw, zw): the cluster swirls");
     sub->add_option("--drift", o->drift, "thickness pattern drift per frame, world units downward (drainage)");
     sub->add_flag("--overwrite", o->overwrite, "re-render frames whose files exist");
-    sub->callback([&chosen, o] { chosen = [o] { return run_render(*o); }; });
+    sub->callback([&chosen, o, frames] {
+        o->frames_given = frames->count() > 0;
+        chosen = [o] { return run_render(*o); };
+    });
 }
 
 }  // namespace plateau::cli

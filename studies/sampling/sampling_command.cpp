@@ -134,7 +134,7 @@ void print_summary(const spectral::StudyResult& res) {
 
 int run_sampling(const SamplingOptions& o) {
     spectral::StudyConfig c;
-    c.thicknesses_nm = parse_thickness_range(o.thickness, "--thickness");
+    c.thicknesses_nm = parse_thickness_range(o.thickness, "--thickness", 2'000'000);
     c.angles_deg = parse_angles_deg(o.angles, "--angles");
     c.schemes = spectral::split_scheme_list(o.schemes, "--schemes");
     c.stack = static_cast<int>(parse_int(o.stack, "--stack", 1, 64));

@@ -10,6 +10,7 @@
 #include "cli/options.h"
 #include "cluster/cluster_options.h"
 #include "common/error.h"
+#include "common/limits.h"
 #include "common/parse.h"
 #include "common/version.h"
 #include "io/image_io.h"
@@ -34,7 +35,12 @@ Vec3 parse_vec3(const std::string& text, const std::string& what) {
 
 int run_thickness(const ThicknessOptions& o) {
     check_output_path(o.exr, "--exr");
-    const auto [width, height] = parse_size(o.size, "--size", {1, 1}, {16384, 16384});
+    const auto [width, height] = parse_size(o.size, "--size", {1, 1}, {limits::kMaxImageSide, limits::kMaxImageSide});
+    if (double(width) * height > limits::kMaxImagePixels)
+        throw Error("--size: '" + o.size + "': " + format_shortest(double(width) * height / 1e6) +
+                    " megapixels; at most " + format_shortest(limits::kMaxImagePixels / 1e6) + " are accepted");
+    // Seven float channels, and the writer's copy of them.
+    limits::check_memory(double(width) * height * 7 * sizeof(float) * 2, "the thickness map (" + o.size + ")");
     const double fov = parse_double(o.fov, "--fov");
     if (!(fov > 0 && fov < 180)) throw Error("--fov: '" + o.fov + "': must be in (0, 180) degrees");
     const thickness::ThicknessParams tp = o.field.empty()

@@ -63,3 +63,18 @@ add_test(NAME mpi.study_sampling_np3 COMMAND ${PLATEAU_MPIEXEC} -np 3 --oversubs
 set_tests_properties(mpi.study_sampling_np3 PROPERTIES ENVIRONMENT "${_mpienv}" FIXTURES_SETUP mpi_sampling3 LABELS mpi TIMEOUT 300)
 add_test(NAME mpi.study_sampling_identical COMMAND ${CMAKE_COMMAND} -E compare_files ${_mpidir}/sampling_np1.csv ${_mpidir}/sampling_np3.csv)
 set_tests_properties(mpi.study_sampling_identical PROPERTIES FIXTURES_REQUIRED "mpi_sampling1;mpi_sampling3" LABELS mpi)
+
+# Transfers of any size: lengths travel as 64-bit counts and data in pieces (2^28 elements;
+# PLATEAU_TEST_MPI_CHUNK=1000 makes every gather and frame cross many piece boundaries). The
+# image stays bit-identical, and the film-hit count, carried as an integer, equals the
+# single-process count exactly.
+add_test(NAME mpi.render_np2_small_pieces COMMAND ${CMAKE_COMMAND}
+  -DMPIEXEC=${PLATEAU_MPIEXEC} -DPLATEAU=$<TARGET_FILE:plateau> -DOUT=${_mpidir}/pieces
+  "-DARGS=${_args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_hits.cmake)
+set_tests_properties(mpi.render_np2_small_pieces PROPERTIES
+  ENVIRONMENT "${_mpienv};PLATEAU_TEST_MPI_CHUNK=1000" FIXTURES_SETUP mpi_pieces LABELS mpi TIMEOUT 300)
+if(PLATEAU_IDIFF)
+  add_test(NAME mpi.bit_identical_small_pieces COMMAND ${PLATEAU_IDIFF} -fail 0 -warn 0
+    ${_mpidir}/np1/hypercube.exr ${_mpidir}/pieces/np2/hypercube.exr)
+  set_tests_properties(mpi.bit_identical_small_pieces PROPERTIES FIXTURES_REQUIRED "mpi_np1;mpi_pieces" LABELS mpi)
+endif()

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "support/error_of.h"
 
 using namespace plateau;
@@ -59,4 +60,56 @@ TEST(JsonReader, EditDistance) {
     EXPECT_EQ(edit_distance("fov_deg", "fvo_deg"), 2u);
     EXPECT_EQ(edit_distance("", "abc"), 3u);
     EXPECT_EQ(edit_distance("width", "width"), 0u);
+}
+
+// Limits (common/limits.h): a document nested deeper than kMaxJsonDepth is refused while it is
+// parsed, before any recursive walk of it (dump, destruction) could exhaust the stack.
+TEST(JsonReader, DeepNestingIsRefusedWithTheFileName) {
+    const int d = 60000;
+    const std::string text = "{\"zzz\":" + std::string(d, '[') + std::string(d, ']') + "}";
+    const std::string e = error_of([&] { parse_json_text(text, "n.json"); });
+    EXPECT_EQ(e, "n.json: invalid JSON: nested deeper than 64 levels");
+    // At the limit itself the document is fine.
+    const std::string ok = std::string(limits::kMaxJsonDepth, '[') + std::string(limits::kMaxJsonDepth, ']');
+    EXPECT_EQ(json_depth(parse_json_text(ok, "ok.json")), limits::kMaxJsonDepth);
+}
+
+TEST(JsonReader, NumbersBeyondADoubleAreAnErrorWithLineAndColumn) {
+    const std::string e = error_of([] { parse_json_text("{\"camera\":\n {\"fov_deg\": 1e999}}", "o.json"); });
+    EXPECT_EQ(e, "o.json:2:14: invalid JSON: number overflow parsing '1e999' (numbers must fit a double)");
+}
+
+TEST(JsonReader, OversizedDocumentsAreRefused) {
+    const std::string text(limits::kMaxJsonBytes + 1, ' ');
+    EXPECT_NE(error_of([&] { parse_json_text(text, "big.json"); }).find("big.json: the document has"),
+              std::string::npos);
+}
+
+TEST(JsonReader, DepthIsMeasuredWithoutRecursion) {
+    EXPECT_EQ(json_depth(nlohmann::json(1)), 0);
+    EXPECT_EQ(json_depth(nlohmann::json::parse("[]")), 1);
+    EXPECT_EQ(json_depth(nlohmann::json::parse(R"({"a": [1, {"b": [2]}]})")), 4);
+}
+
+TEST(JsonReader, OverridesAreBoundedInDepthToo) {
+    nlohmann::json doc = nlohmann::json::object();
+    const int d = 50000;
+    const std::string deep = "camera.position=" + std::string(d, '[') + std::string(d, ']');
+    EXPECT_EQ(error_of([&] { apply_json_override(doc, deep); }).substr(0, 25), "--set: 'camera.position=[");
+    EXPECT_NE(error_of([&] { apply_json_override(doc, deep); }).find("nested deeper than 64 levels"),
+              std::string::npos);
+    std::string path;
+    for (int i = 0; i < 100; ++i) path += "a.";
+    EXPECT_NE(error_of([&] { apply_json_override(doc, path + "b=1"); }).find("nested deeper"), std::string::npos);
+    EXPECT_NE(error_of([&] { apply_json_override(doc, "camera.fov_deg=1e999"); }).find("number overflow"),
+              std::string::npos);
+    // A value that is not JSON is a string, as before.
+    apply_json_override(doc, "render.scheme=rgb2");
+    EXPECT_EQ(doc["render"]["scheme"], "rgb2");
+}
+
+TEST(Error, OneLineEscapesControlCharacters) {
+    EXPECT_EQ(one_line("camera.fo\nv: unknown key"), "camera.fo\\nv: unknown key");
+    EXPECT_EQ(one_line("a\tb\rc\x01"), "a\\tb\\rc\\x01");
+    EXPECT_EQ(one_line("caf\xc3\xa9"), "caf\xc3\xa9");  // UTF-8 stays as it is
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace plateau::render;
@@ -94,4 +95,19 @@ TEST(RayTracer, MeshHitsCarryFilmIdsAndSharedEdgesCountOnce) {
     EXPECT_NEAR(hits[0].normal.z, 1.0, 1e-12);
     rt.all_hits({0.25, 0.75, -1}, {0, 0, 1}, 0, 1e30, hits);
     EXPECT_EQ(hits.size(), 2u);
+}
+
+// Embree asserts that a ray's origin is below 1.844e18 in magnitude (RayK::valid); the tracer
+// must answer "no hit" for such a ray instead of letting the process abort.
+TEST(RayTracer, RaysEmbreeWouldRejectSeeNothing) {
+    Spheres s;
+    s.s = {{V3d(0, 0, 0), 1.0}};
+    RayTracer rt(&s, nullptr);
+    std::vector<SurfaceHit> hits;
+    rt.all_hits(V3d(0, 0, 1e19), V3d(0, 0, -1), 0, std::numeric_limits<double>::infinity(), hits);
+    EXPECT_TRUE(hits.empty());
+    rt.all_hits(V3d(0, 0, 5), V3d(0, 0, std::nan("")), 0, 1e30, hits);
+    EXPECT_TRUE(hits.empty());
+    rt.all_hits(V3d(0, 0, 5), V3d(0, 0, -1), 0, std::numeric_limits<double>::infinity(), hits);
+    EXPECT_EQ(hits.size(), 2u);  // the same tracer still sees the sphere from a valid origin
 }
