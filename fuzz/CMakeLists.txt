@@ -46,7 +46,8 @@ function(plateau_add_fuzzer name source)
     add_test(NAME fuzz.run.${name}
       COMMAND fuzz_${name} -max_total_time=${PLATEAU_FUZZ_SECONDS} -max_len=8192 -timeout=20 -rss_limit_mb=4096
               -print_final_stats=1 -artifact_prefix=${artifacts} ${dict} ${corpus} ${seeds} ${regressions})
-    set_tests_properties(fuzz.run.${name} PROPERTIES LABELS fuzz TIMEOUT 0)
+    math(EXPR timeout "${PLATEAU_FUZZ_SECONDS} * 2 + 120")
+    set_tests_properties(fuzz.run.${name} PROPERTIES LABELS fuzz TIMEOUT ${timeout})
   endif()
 endfunction()
 

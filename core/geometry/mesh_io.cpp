@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "io/atomic_file.h"
 
 namespace plateau::geometry {
@@ -135,8 +136,8 @@ EvolverMesh read_evolver(const std::string& off_path, const std::string& bodies_
         throw FileError(
             path, at(),
             "expected three counts 'vertices faces edges', found " + std::to_string(tok.size()) + " values");
-    const long nv = integer(tok[0], path, at(), "vertex count", 0, 100'000'000);
-    const long nf = integer(tok[1], path, at(), "face count", 0, 100'000'000);
+    const long nv = integer(tok[0], path, at(), "vertex count", 0, limits::kMaxMeshVertices);
+    const long nf = integer(tok[1], path, at(), "face count", 0, limits::kMaxMeshFaces);
     integer(tok[2], path, at(), "edge count", 0, 1'000'000'000);
     if (nv < 3)
         throw FileError(path, at(), "vertex count " + std::to_string(nv) + ": a mesh needs at least 3 vertices");
@@ -169,7 +170,7 @@ EvolverMesh read_evolver(const std::string& off_path, const std::string& bodies_
                             "unexpected end of file after " + std::to_string(k) + " of the " + std::to_string(nf) +
                                 " faces the header declares");
         const std::string what = "face " + std::to_string(k);
-        const long n = integer(tok[0], path, at(), what + " vertex count", 3, 1'000'000);
+        const long n = integer(tok[0], path, at(), what + " vertex count", 3, limits::kMaxPolygonVertices);
         if (static_cast<long>(tok.size()) != n + 1)
             throw FileError(path, at(),
                             what + ": the line says " + std::to_string(n) + " vertices but lists " +
@@ -226,8 +227,8 @@ EvolverMesh read_evolver(const std::string& off_path, const std::string& bodies_
                             "more rows than the " + std::to_string(nf) + " facets of " + off_path +
                                 " (the bodies CSV must have one row per facet)");
         const long idx = integer(f[0], bpath, ln, "facet_index", 0, nf - 1);
-        const long front = integer(f[1], bpath, ln, "frontbody", 0, 1'000'000);
-        const long back = integer(f[2], bpath, ln, "backbody", 0, 1'000'000);
+        const long front = integer(f[1], bpath, ln, "frontbody", 0, limits::kMaxBodyIndex);
+        const long back = integer(f[2], bpath, ln, "backbody", 0, limits::kMaxBodyIndex);
         if (body_line[idx])
             throw FileError(bpath, ln,
                             "facet_index " + std::to_string(idx) + " appears twice (first at line " +

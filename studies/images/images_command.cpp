@@ -10,6 +10,7 @@
 #include "cli/mpi_session.h"
 #include "cli/options.h"
 #include "common/error.h"
+#include "common/limits.h"
 #include "common/parse.h"
 #include "figure.h"
 #include "io/atomic_file.h"
@@ -47,7 +48,12 @@ int run_images(const ImagesOptions& o) {
     if (!(o.heat_max > 0)) throw Error("--heat-max: must be > 0");
     const render::SceneSettings s = render::load_scene_or_preset(o.scene, o.preset, sets);
     const auto schemes = spectral::split_scheme_list(o.schemes, "--schemes");
-    for (const auto& spec : schemes) render::make_scene_scheme(s, spec);  // validate all first
+    for (const auto& spec : schemes) {  // validate all first; each render must fit in memory
+        const auto sch = render::make_scene_scheme(s, spec);
+        limits::check_memory(render::render_memory_bytes(s.camera.width, s.camera.height, s.render, sch->node_count(),
+                                                         mpi::active() && mpi::size() > 1),
+                             "the render of " + spec + " (" + o.size + ")");
+    }
     for (auto [p, what] : {std::pair{o.csv, "--csv"}, std::pair{o.json, "--json"}, std::pair{o.png, "--png"}})
         if (!p.empty()) check_output_path(p, what);
     if (!o.heatmaps.empty()) {

@@ -71,7 +71,7 @@ std::array<double, 6> parse_rotation_per_frame(const std::string& text) {
 }
 
 std::string in_dir(const std::string& dir, const std::string& file) {
-    if (file.empty() || fs::path(file).is_absolute()) return file;
+    if (file.empty() || dir.empty() || dir == "." || fs::path(file).is_absolute()) return file;
     return (fs::path(dir) / file).string();
 }
 

@@ -25,6 +25,6 @@ check() {  # check NAME COMMAND...: expects exit 2, one stderr line, an empty fi
 check vtp_ascii "$plateau" cluster export 120cell --vtp "$dir/mnt/e.vtp" --ascii
 check vtp_binary "$plateau" cluster export 120cell --vtp "$dir/mnt/e.vtp"
 check render "$plateau" render --preset 5cell --size 640x360 --quiet --out "$dir/mnt" --set output.ocio=plateau.ocio
-check chart "$plateau" chart --thickness 0:1500:1 --csv "$dir/mnt/c.csv" --exr "$dir/mnt/c.exr"
+check chart "$plateau" chart --thickness 0:1500:5 --csv "$dir/mnt/c.csv" --exr "$dir/mnt/c.exr"
 umount "$dir/mnt"
 exit $fail

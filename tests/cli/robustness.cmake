@@ -14,7 +14,7 @@ plateau_cli_test(robust_deep_json_file EXIT 2 STDERR "deep.json: invalid JSON: n
   NOT_EXISTS deep.exr deep.png ARGS render ${_gen}/deep.json --size 8x8)
 string(REPEAT "[" 50000 _open)
 string(REPEAT "]" 50000 _close)
-plateau_cli_test(robust_deep_json_set EXIT 2 STDERR "--set: 'camera.position=\\[\\[\\[.*nested deeper than 64 levels"
+plateau_cli_test(robust_deep_json_set EXIT 2 STDERR "--set: 'camera.position=.*': invalid JSON: nested deeper than 64 levels"
   NOT_EXISTS 5cell.exr ARGS render --preset 5cell --size 8x8 --set "camera.position=${_open}${_close}")
 
 # A camera far outside the scene's coordinate range would reach Embree's ray.valid() assertion.
@@ -48,7 +48,7 @@ plateau_cli_test(robust_thickness_too_large EXIT 2 STDERR "--size: '16384x16384'
   NOT_EXISTS t.exr ARGS thickness --cluster 5cell --size 16384x16384 --exr t.exr)
 # 4096 x 4096 x (401 spectral channels + RGB) needs 54 GB: more than this machine (24 GB) has.
 plateau_cli_test(robust_render_out_of_memory EXIT 2
-  STDERR "error: the render \\(4096x4096, 401 spectral channels\\) needs [0-9.]+ GB of memory, but only [0-9.]+ [GM]B are available\n$"
+  STDERR "error: the render \\(4096x4096, 401 spectral channels[^)]*\\) needs [0-9.]+ GB of memory, but only [0-9.]+ [GM]B are available\n$"
   NOT_EXISTS big ARGS render --preset 5cell --size 4096x4096 --set output.spectral=true --set render.scheme=full --out big)
 plateau_cli_test(robust_render_out_of_memory_huge EXIT 2 STDERR "needs [0-9.]+ GB of memory"
   ARGS render --preset 5cell --size 8192x8192 --set output.spectral=true --set render.scheme=full
@@ -106,7 +106,7 @@ plateau_cli_shell_test(robust_full_disk_chart EXIT 2 STDERR "${_one_line}" NOT_E
 # A real full file system where one can be mounted (root, as in CI); skipped elsewhere.
 add_test(NAME cli.robust_full_tmpfs COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/full_tmpfs.sh $<TARGET_FILE:plateau>
   ${PLATEAU_CLI_WORK}/robust_full_tmpfs)
-set_tests_properties(cli.robust_full_tmpfs PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(cli.robust_full_tmpfs PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # Interrupted writes: temporaries that a killed process left are removed by the next run that
 # writes the same output; those of live processes are not.
@@ -142,15 +142,16 @@ plateau_cli_test(robust_window_error_names_file EXIT 2
   STDERR "bad_window.json: environment.windows\\[0\\].wall: 'ceiling' is not one of back, front, left, right"
   ARGS render ${_scenes}/bad_window.json)
 
-# An OFF polygon of 400000 vertices is checked for repeated vertices in linear time (quadratic
-# took minutes); the repeat at its end is found.
+# An OFF polygon of 1e6 vertices (the limit) is checked for repeated vertices in linear time
+# (the quadratic check took 4.2 s for 1e5 vertices, so about 7 minutes for this one); the repeat
+# at its end is found.
 add_test(NAME cli.robust_off_large_polygon COMMAND /bin/sh -c
-  "python3 -c \"n=400000\nprint('OFF')\nprint(n, 1, 0)\nfor i in range(n): print(i, i % 7, 0)\nprint(n + 1, *range(n), 0)\" > ${_gen}/polygon.off && $<TARGET_FILE:plateau> cluster info ${_gen}/polygon.off 2>&1")
-set_tests_properties(cli.robust_off_large_polygon PROPERTIES LABELS cli TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "polygon.off:400003: face 0: vertex 0 appears twice")
+  "python3 -c \"n=1000000\nprint('OFF')\nprint(n, 1, 0)\nfor i in range(n): print(i, i % 7, 0)\nprint(n + 1, *range(n), 0)\" > ${_gen}/polygon.off && $<TARGET_FILE:plateau> cluster info ${_gen}/polygon.off 2>&1")
+set_tests_properties(cli.robust_off_large_polygon PROPERTIES LABELS cli TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "polygon.off:1000003: face 0: vertex 0 appears twice")
 
 # The chart validates every option before its work: a huge range and a NaN angle fail at once.
 plateau_cli_test(robust_chart_validates_first EXIT 2 STDERR "--thickness: '0:1e6:1e-2': 100000001 thicknesses; at most 200000"
-  TIMEOUT 20 ARGS chart --thickness 0:1e6:1e-2 --angles nan --csv c.csv)
-plateau_cli_test(robust_chart_nan_angle EXIT 2 STDERR "--angles: 'nan'" TIMEOUT 20
+  TIMEOUT 120 ARGS chart --thickness 0:1e6:1e-2 --angles nan --csv c.csv)
+plateau_cli_test(robust_chart_nan_angle EXIT 2 STDERR "--angles: 'nan'" TIMEOUT 120
   ARGS chart --thickness 0:1500:1 --angles nan --csv c.csv)

@@ -134,7 +134,9 @@ TEST(AtomicFile, SignalsRemoveTemporariesBeingWritten) {
         int status = 0;
         ASSERT_EQ(::waitpid(child, &status, 0), child);
         EXPECT_TRUE(WIFSIGNALED(status));
-        if (WIFSIGNALED(status)) EXPECT_EQ(WTERMSIG(status), sig);
+        if (WIFSIGNALED(status)) {
+            EXPECT_EQ(WTERMSIG(status), sig);
+        }
         EXPECT_EQ(entries(dir), 0u);
         ::close(pipefd[0]);
         ::close(pipefd[1]);

@@ -76,3 +76,21 @@ TEST(Animation, DriftMovesThePatternDown) {
     EXPECT_NEAR(f5.scene().thickness_nm(hit->film_id, p), f0.scene().thickness_nm(hit->film_id, p + V3d(0, 0.05, 0)),
                 1e-9);
 }
+
+// A sequence reuses a frame only when its settings hash matches: the hash must ignore what
+// does not change pixels (threads, progress, output names, key order) and see what does.
+TEST(Animation, SettingsHashSeesWhatChangesPixelsOnly) {
+    const auto hash = [](const std::vector<std::string>& sets, const std::string& extra = "") {
+        return render::settings_hash(render::load_preset("hypercube", sets), extra);
+    };
+    const std::string base = hash({});
+    EXPECT_EQ(base.size(), 16u);
+    EXPECT_EQ(hash({"render.threads=1", "render.progress=false", "output.png=other.png"}), base);
+    EXPECT_NE(hash({"render.scheme=rgb2"}), base);
+    EXPECT_NE(hash({"camera.width=100"}), base);
+    EXPECT_NE(hash({}, "drift=0.01"), base);
+    const std::string a = "{\"camera\": {\"width\": 64, \"height\": 36}, \"render\": {\"scheme\": \"rgb2\"}}";
+    const std::string b = "{\"render\": {\"scheme\": \"rgb2\"}, \"camera\": {\"height\": 36, \"width\": 64}}";
+    EXPECT_EQ(render::settings_hash(render::parse_scene(a, "a.json", "", {}), ""),
+              render::settings_hash(render::parse_scene(b, "b.json", "", {}), ""));
+}
