@@ -66,8 +66,7 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& filen
         std::string where;
         if (auto q = msg.find('\''); q != std::string::npos) {
             const std::string token = msg.substr(q + 1, msg.rfind('\'') - q - 1);
-            if (auto at = text.find(token); !token.empty() && at != std::string::npos)
-                where = ":" + line_col(text, at);
+            if (auto at = text.find(token); !token.empty() && at != std::string::npos) where = ":" + line_col(text, at);
         }
         throw Error(filename + where + ": invalid JSON: " + msg + " (numbers must fit a double)");
     }

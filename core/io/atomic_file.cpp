@@ -167,8 +167,7 @@ void check_output_name(const std::string& path, std::string_view what, const std
     for (const auto& part : p.parent_path())
         if (part.string().size() > 255)
             throw Error(std::string(what) + ": '" + shown + "': a directory name is longer than 255 bytes");
-    if (path.size() >= 4000)
-        throw Error(std::string(what) + ": '" + shown + "': the path is longer than 4000 bytes");
+    if (path.size() >= 4000) throw Error(std::string(what) + ": '" + shown + "': the path is longer than 4000 bytes");
     if (!extensions.empty()) {
         std::string ext = p.extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });

@@ -33,8 +33,7 @@ void check_writable_destination(const std::string& path, std::string_view what,
                                 const std::vector<std::string>& extensions = {});
 /// The checks of check_writable_destination that need no file system: the name's length and
 /// extension.
-void check_output_name(const std::string& path, std::string_view what,
-                                const std::vector<std::string>& extensions = {});
+void check_output_name(const std::string& path, std::string_view what, const std::vector<std::string>& extensions = {});
 
 /// Installs handlers for SIGINT, SIGTERM and SIGHUP that remove every temporary file being
 /// written and then end the process as the signal would have (signals set to be ignored stay

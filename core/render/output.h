@@ -39,8 +39,7 @@ double write_render_outputs(const RenderResult& r, const OutputSettings& o,
 /// spectral channels), the EXR image built from it and the colour-converted copies for EXR and
 /// PNG; `gathered` adds rank 0's receive buffer of a distributed render. Compared with
 /// limits::check_memory before rendering, so an impossible job fails at once.
-double render_memory_bytes(int width, int height, const RenderSettings& settings, size_t spectral_nodes,
-                           bool gathered);
+double render_memory_bytes(int width, int height, const RenderSettings& settings, size_t spectral_nodes, bool gathered);
 
 /// "S0.550,000000nm" — the spectral channel name of Fichet et al. 2021 for λ = 550 nm.
 std::string spectral_channel_name(double lambda_nm);

@@ -1,8 +1,8 @@
 // Plateau — scene files: JSON text (a file, a preset or --set overrides) to SceneSettings.
 // Building what the settings describe is in scene_build.cpp.
 #include <algorithm>
-#include <cstdio>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>

@@ -88,10 +88,13 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& what,
 std::vector<std::string> output_extensions(const std::string& what) {
     // What each output option writes, hence the extension its file name must have.
     static const std::pair<const char*, std::vector<std::string>> table[] = {
-        {"--csv", {".csv"}},           {"--json", {".json"}}, {"--png", {".png"}}, {"--screenshot", {".png"}},
-        {"--exr", {".exr"}},           {"--vtp", {".vtp"}},   {"--export", {".vtp"}}, {"--off", {".off"}},
-        {"--ply", {".ply"}},           {"--obj", {".obj"}},   {"output.exr", {".exr"}}, {"output.png", {".png"}},
-        {"output.ocio", {".ocio"}},    {"-o/--output", {".exr", ".png"}},
+        {"--csv", {".csv"}},        {"--json", {".json"}},
+        {"--png", {".png"}},        {"--screenshot", {".png"}},
+        {"--exr", {".exr"}},        {"--vtp", {".vtp"}},
+        {"--export", {".vtp"}},     {"--off", {".off"}},
+        {"--ply", {".ply"}},        {"--obj", {".obj"}},
+        {"output.exr", {".exr"}},   {"output.png", {".png"}},
+        {"output.ocio", {".ocio"}}, {"-o/--output", {".exr", ".png"}},
     };
     for (const auto& [name, exts] : table)
         if (what == name) return exts;

@@ -13,10 +13,10 @@
 #include "cli/options.h"
 #include "cluster/cluster_options.h"
 #include "common/error.h"
-#include "io/atomic_file.h"
 #include "common/parse.h"
 #include "geometry/cluster.h"
 #include "geometry/mesh_io.h"
+#include "io/atomic_file.h"
 #include "thickness/thickness_field.h"
 #include "vtp_writer.h"
 

@@ -134,7 +134,8 @@ int run_render(const RenderOptions& o) {
     if (!o.scheme.empty()) sets.push_back("render.scheme=" + o.scheme);
     if (o.threads >= 0) sets.push_back("render.threads=" + std::to_string(o.threads));
     if (!o.size.empty()) {
-        const auto [width, height] = parse_size(o.size, "--size", {1, 1}, {limits::kMaxImageSide, limits::kMaxImageSide});
+        const auto [width, height] =
+            parse_size(o.size, "--size", {1, 1}, {limits::kMaxImageSide, limits::kMaxImageSide});
         sets.push_back("camera.width=" + std::to_string(width));
         sets.push_back("camera.height=" + std::to_string(height));
     }
@@ -150,8 +151,7 @@ int run_render(const RenderOptions& o) {
         for (const char* image : {".exr", ".png", ".jpg", ".jpeg", ".tif", ".tiff", ".hdr", ".ocio"})
             if (e == image)
                 throw Error("--out: '" + o.out_dir +
-                            "': --out names a directory for the outputs; to name the image file, use -o " +
-                            o.out_dir);
+                            "': --out names a directory for the outputs; to name the image file, use -o " + o.out_dir);
         if (fs::exists(o.out_dir)) throw Error("--out: '" + o.out_dir + "': exists and is not a directory");
     }
     render::SceneSettings s = render::load_scene_or_preset(o.scene, o.preset, sets);
@@ -187,12 +187,12 @@ int run_render(const RenderOptions& o) {
     }
     const auto scheme = render::make_scene_scheme(s, s.scheme);
     const bool distributed = mpi::active() && mpi::size() > 1;
-    limits::check_memory(render::render_memory_bytes(s.camera.width, s.camera.height, s.render, scheme->node_count(),
-                                                     distributed && mpi::is_root()),
-                         "the render (" + std::to_string(s.camera.width) + "x" + std::to_string(s.camera.height) +
-                             (s.render.spectral ? ", " + std::to_string(scheme->node_count()) + " spectral channels"
-                                                : std::string()) +
-                             (s.render.aovs.empty() ? std::string() : ", AOVs") + ")");
+    limits::check_memory(
+        render::render_memory_bytes(s.camera.width, s.camera.height, s.render, scheme->node_count(),
+                                    distributed && mpi::is_root()),
+        "the render (" + std::to_string(s.camera.width) + "x" + std::to_string(s.camera.height) +
+            (s.render.spectral ? ", " + std::to_string(scheme->node_count()) + " spectral channels" : std::string()) +
+            (s.render.aovs.empty() ? std::string() : ", AOVs") + ")");
     OutputDirectory out_dir(mpi::is_root() ? o.out_dir : "");
     for (auto [p, what] : {std::pair{s.output.exr, "output.exr"}, std::pair{s.output.png, "output.png"},
                            std::pair{s.output.ocio, "output.ocio"}})
@@ -260,9 +260,10 @@ int run_render(const RenderOptions& o) {
                                std::pair{stale, "made with other settings"}})
             if (n > 0) why += (why.empty() ? ": " : ", ") + std::to_string(n) + " " + what;
         if (o.overwrite && !todo.empty()) why = ": --overwrite";
-        std::printf("sequence %s: %d frames (%zu to render%s; %d reused), rotate4d per frame %s, drift %g; %d rank(s)\n",
-                    s.name.c_str(), o.frames, todo.size(), why.c_str(), reused,
-                    o.rotate_per_frame.empty() ? "none" : o.rotate_per_frame.c_str(), o.drift, K);
+        std::printf(
+            "sequence %s: %d frames (%zu to render%s; %d reused), rotate4d per frame %s, drift %g; %d rank(s)\n",
+            s.name.c_str(), o.frames, todo.size(), why.c_str(), reused,
+            o.rotate_per_frame.empty() ? "none" : o.rotate_per_frame.c_str(), o.drift, K);
     }
     double render_total = 0, comm_bytes = 0;
     const auto write_frame = [&](int f, const render::RenderResult& r) {

@@ -33,8 +33,9 @@ TEST(AtomicFile, OutputNamesAreCheckedForLengthAndExtension) {
     const std::string long_name(300, 'a');
     EXPECT_EQ(error_of([&] { io::check_output_name(long_name + ".png", "--png", {".png"}); }).substr(0, 40),
               "--png: '" + std::string(32, 'a'));
-    EXPECT_NE(error_of([&] { io::check_output_name(long_name + ".png", "--png", {".png"}); })
-                  .find("the file name has 304 bytes; at most 223 are accepted"),
+    EXPECT_NE(error_of([&] {
+                  io::check_output_name(long_name + ".png", "--png", {".png"});
+              }).find("the file name has 304 bytes; at most 223 are accepted"),
               std::string::npos);
     EXPECT_EQ(error_of([] { io::check_output_name("x.jpg", "output.exr", {".exr"}); }),
               "output.exr: 'x.jpg': expected a file name ending in .exr (not .jpg)");
