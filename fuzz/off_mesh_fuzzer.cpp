@@ -13,20 +13,21 @@
 
 namespace {
 
+// The directory lives until exit (never destroyed, so the exit handler can still use it).
 const std::string& directory() {
-    static const std::string dir = [] {
+    static const std::string* const dir = [] {
         char tmpl[] = "/tmp/plateau-fuzz-off-XXXXXX";
         const char* d = ::mkdtemp(tmpl);
         if (!d) std::abort();
-        std::string s = d;
+        auto* s = new std::string(d);
         std::atexit([] {
-            std::remove((directory() + "/m.off").c_str());
-            std::remove((directory() + "/m.bodies.csv").c_str());
-            ::rmdir(directory().c_str());
+            std::remove((*dir + "/m.off").c_str());
+            std::remove((*dir + "/m.bodies.csv").c_str());
+            ::rmdir(dir->c_str());
         });
         return s;
     }();
-    return dir;
+    return *dir;
 }
 
 void write(const std::string& path, const std::string& text) {
