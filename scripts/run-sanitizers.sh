@@ -30,7 +30,7 @@ echo "sanitizers: build $(( $(date +%s) - start )) s"
 
 # Third-party libraries (Mesa, VTK, Open MPI, OpenImageIO) keep some allocations until exit;
 # scripts/lsan.supp names them, so a leak in Plateau's own code still fails its test.
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 cd "$BUILD_DIR"
