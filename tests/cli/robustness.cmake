@@ -143,12 +143,12 @@ plateau_cli_test(robust_window_error_names_file EXIT 2
   ARGS render ${_scenes}/bad_window.json)
 
 # An OFF polygon of 1e6 vertices (the limit) is checked for repeated vertices in linear time
-# (the quadratic check took 4.2 s for 1e5 vertices, so about 7 minutes for this one); the repeat
-# at its end is found.
+# (the quadratic check took 4.2 s for 1e5 vertices, so about 7 minutes for this one, beyond the
+# test's timeout); the repeat at its end is found.
 add_test(NAME cli.robust_off_large_polygon COMMAND /bin/sh -c
-  "python3 -c \"n=1000000\nprint('OFF')\nprint(n, 1, 0)\nfor i in range(n): print(i, i % 7, 0)\nprint(n + 1, *range(n), 0)\" > ${_gen}/polygon.off && $<TARGET_FILE:plateau> cluster info ${_gen}/polygon.off 2>&1")
-set_tests_properties(cli.robust_off_large_polygon PROPERTIES LABELS cli TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "polygon.off:1000003: face 0: vertex 0 appears twice")
+  "(echo OFF && echo 999999 1 0 && seq 0 999998 | awk '{print $1, $1 % 7, 0}' && echo 1000000 $(seq -s ' ' 0 999998) 0) > ${_gen}/polygon.off && $<TARGET_FILE:plateau> cluster info ${_gen}/polygon.off 2>&1")
+set_tests_properties(cli.robust_off_large_polygon PROPERTIES LABELS cli TIMEOUT 240
+  PASS_REGULAR_EXPRESSION "polygon.off:1000002: face 0: vertex 0 appears twice")
 
 # The chart validates every option before its work: a huge range and a NaN angle fail at once.
 plateau_cli_test(robust_chart_validates_first EXIT 2 STDERR "--thickness: '0:1e6:1e-2': 100000001 thicknesses; at most 200000"
