@@ -34,6 +34,7 @@ configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/
 # loaded when first used; keep OIIO, OCIO, OpenEXR, Embree, VTK and MPI out of this list.
 add_library(plateau_core SHARED
   common/error.cpp
+  common/limits.cpp
   common/parse.cpp
   common/json_reader.cpp
   common/statistics.cpp

@@ -2,10 +2,12 @@
 // "mpi" module (cli/mpi_module.cpp), loaded only when an MPI launcher started the process.
 #include "cli/mpi_session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
+#include "common/error.h"
 #include "common/module.h"
 
 #ifdef PLATEAU_HAVE_MPI
@@ -61,7 +63,7 @@ std::string rank_tag() {
 }
 
 void fail(const std::string& where, const std::string& message, int status) {
-    std::fprintf(stderr, "%s%s: error: %s\n", where.c_str(), rank_tag().c_str(), message.c_str());
+    std::fprintf(stderr, "%s%s: error: %s\n", where.c_str(), rank_tag().c_str(), one_line(message).c_str());
     std::fflush(stderr);
 #ifdef PLATEAU_HAVE_MPI
     if (g_active && g_size > 1) module().abort(status);
@@ -82,6 +84,30 @@ std::vector<double> gather_doubles(const std::vector<double>& mine) {
     if (g_active && g_size > 1) return module().gather_doubles(mine, g_rank, g_size);
 #endif
     return mine;
+}
+
+std::vector<std::int64_t> gather_int64s(const std::vector<std::int64_t>& mine) {
+#ifdef PLATEAU_HAVE_MPI
+    if (g_active && g_size > 1) return module().gather_int64s(mine, g_rank, g_size);
+#endif
+    return mine;
+}
+
+void send_int64s(const std::vector<std::int64_t>& data, int to, int tag) {
+#ifdef PLATEAU_HAVE_MPI
+    if (g_active) module().send_int64s(data, to, tag);
+#else
+    (void)data, (void)to, (void)tag;
+#endif
+}
+
+std::vector<std::int64_t> recv_int64s(int from, int tag) {
+#ifdef PLATEAU_HAVE_MPI
+    if (g_active) return module().recv_int64s(from, tag);
+#else
+    (void)from, (void)tag;
+#endif
+    return {};
 }
 
 void send_floats(const std::vector<float>& data, int to, int tag) {
