@@ -68,6 +68,9 @@ add_library(plateau_core STATIC
   geometry/bubbles.cpp
   geometry/mesh_cluster.cpp
   geometry/mesh_io.cpp
+  geometry/evolver_io.cpp
+  geometry/evolver_run.cpp
+  geometry/mesh_formats.cpp
   geometry/cluster_factory.cpp
   thickness/thickness_field.cpp
   ${_cie_cpp}

@@ -15,6 +15,8 @@ add_library(plateau_cli STATIC
   stress/stress_command.cpp
   cluster/cluster_options.cpp
   cluster/cluster_command.cpp
+  cluster/cluster_info.cpp
+  cluster/evolve_command.cpp
   thickness/thickness_command.cpp
   view/view_command.cpp
 )

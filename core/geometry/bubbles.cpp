@@ -68,6 +68,7 @@ std::unique_ptr<BubbleCluster> BubbleCluster::single(const Placement& placement)
     cl->m_placement = resolve_placement(placement, cl->m_local[0].bounds);
     cl->finish_analytic(true);
     cl->m_regions[1].volume = 4 * kPi / 3 * std::pow(cl->m_placement.scale, 3);
+    cl->m_films[0].area = 4 * kPi * std::pow(cl->m_placement.scale, 2);
     return cl;
 }
 
@@ -131,6 +132,14 @@ std::unique_ptr<BubbleCluster> BubbleCluster::double_bubble(double q, const Plac
     const double s3 = std::pow(cl->m_placement.scale, 3);
     cl->m_regions[big].volume = s.v_big * s3;
     cl->m_regions[small].volume = s.v_small * s3;
+    // Cap areas 2πRh; the interface is a disc or a cap of height ρ²/(r3 + √(r3² − ρ²)).
+    const double s2 = std::pow(cl->m_placement.scale, 2);
+    cl->m_films[0].area = 2 * kPi * s.r1 * (s.r1 + s.a) * s2;
+    cl->m_films[1].area = 2 * kPi * s.r2 * (s.r2 + s.d - s.a) * s2;
+    cl->m_films[2].area =
+        (s.flat ? kPi * s.rho * s.rho
+                : 2 * kPi * s.r3 * (s.rho * s.rho / (s.r3 + std::sqrt(s.r3 * s.r3 - s.rho * s.rho)))) *
+        s2;
 
     Border bd;
     bd.films = {0, 1, 2};

@@ -27,6 +27,7 @@ namespace plateau::geometry {
 
 class AnalyticCluster;
 class MeshCluster;
+struct EvolverFacts;
 
 /// Summary of a list of angles in degrees.
 struct AngleStats {
@@ -174,6 +175,18 @@ private:
     detail::Bvh m_bvh;
 };
 
+/// Options of MeshCluster::build.
+struct MeshBuildOptions {
+    /// Accept edges shared by four or more triangles (counted by many_film_edge_count()), as
+    /// Surface Evolver datafiles often start from unstable films; otherwise they are an error.
+    bool allow_many_films_per_edge = false;
+    /// The file's axis that points up in the world (the renderer's room and the thickness
+    /// field's default are y-up; Surface Evolver files are usually z-up): 'y' keeps the
+    /// coordinates, 'z' maps (x, y, z) to (x, z, −y), 'x' maps them to (−y, x, z) — rotations,
+    /// so orientations and volumes are kept.
+    char up = 'y';
+};
+
 /// A triangle-mesh cluster (Surface Evolver output or any mesh with a region pair per triangle).
 class MeshCluster : public Cluster {
 public:
@@ -188,25 +201,38 @@ public:
     ///                    through make_cluster keep their units, Fit::None)
     /// \param source      file name for error messages
     /// \param lines       per triangle, the line in `source` that defined it (0 if none)
+    /// A pair (0, 0) is an open film (air on both sides), kept with its winding.
     /// Throws FileError for out-of-range or repeated indices, non-finite coordinates, unused
-    /// region ids and edges shared by four or more triangles.
+    /// region ids, a pair front = back other than (0, 0), and edges shared by four or more
+    /// triangles (unless the options allow them).
     static std::unique_ptr<MeshCluster> build(std::string name, std::vector<Vec3> positions,
                                               std::vector<std::array<int, 3>> triangles,
                                               std::vector<std::array<int, 2>> front_back, const Placement& placement,
-                                              const std::string& source = "mesh", std::vector<long> lines = {});
+                                              const std::string& source = "mesh", std::vector<long> lines = {},
+                                              const MeshBuildOptions& options = {});
 
     const MeshCluster* as_mesh() const override { return this; }
 
     /// The triangles in world coordinates with per-film vertices and interpolated normals.
     const TriangleMesh& mesh() const { return m_mesh; }
-    /// Edges used by only one triangle (a wire frame, or a hole).
+    /// Free edges: edges used by only one triangle (where a film ends on a wire frame, or a hole).
     size_t open_edge_count() const { return m_open_edges; }
+    /// Total world length of the free edges.
+    double open_edge_length() const { return m_open_edge_length; }
+    /// Edges shared by four or more triangles (only with MeshBuildOptions::allow_many_films_per_edge).
+    size_t many_film_edge_count() const { return m_many_film_edges; }
     /// Edges shared by two triangles of different films (no third film there: not a soap film).
     size_t inconsistent_edge_count() const { return m_inconsistent_edges; }
     /// Edges shared by two triangles of one film that run the same way (contradictory orientation).
     size_t orientation_conflict_count() const { return m_orientation_conflicts; }
     /// Vertices where three or more borders meet other than four (irregular junctions).
     size_t irregular_junction_count() const { return m_irregular_junctions; }
+
+    /// What the Surface Evolver file the cluster came from states (null for other meshes).
+    const EvolverFacts* evolver_facts() const { return m_evolver.get(); }
+    /// Attaches them (geometry/evolver_io.h): sets each body's region target_volume (world
+    /// units) and names the file in the description.
+    void attach_evolver_facts(std::shared_ptr<const EvolverFacts> facts);
 
     std::optional<Hit> intersect_first(const Ray& ray, double tmin, double tmax) const override;
     void intersect_all(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) const override;
@@ -218,6 +244,9 @@ private:
 
     TriangleMesh m_mesh;
     size_t m_open_edges = 0, m_inconsistent_edges = 0, m_orientation_conflicts = 0, m_irregular_junctions = 0;
+    size_t m_many_film_edges = 0;
+    double m_open_edge_length = 0;
+    std::shared_ptr<const EvolverFacts> m_evolver;
     detail::Bvh m_bvh;
 };
 

@@ -5,6 +5,8 @@
 #include "common/error.h"
 #include "common/parse.h"
 #include "geometry/bubbles.h"
+#include "geometry/evolver_io.h"
+#include "geometry/evolver_run.h"
 #include "geometry/mesh_io.h"
 #include "geometry/polytope.h"
 
@@ -24,8 +26,15 @@ bool is_named_cluster(const std::string& spec) {
     return polytope_of(spec) || spec == "bubble" || is_double_bubble(spec);
 }
 
+bool is_cluster_file_name(const std::string& spec) {
+    std::string ext = std::filesystem::path(spec).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".fe" || ext == ".dmp" || ext == ".off" || ext == ".ply" || ext == ".obj";
+}
+
 const char* cluster_names_help() {
-    return "5cell, 8cell (hypercube), 120cell, bubble, double-bubble[:V2/V1], or a Surface Evolver .off file";
+    return "5cell, 8cell (hypercube), 120cell, bubble, double-bubble[:V2/V1], or a file: a Surface Evolver datafile "
+           "(.fe) or dump (.dmp), .off (+ bodies CSV), .ply, .obj";
 }
 
 std::unique_ptr<Cluster> make_cluster(const std::string& spec, const ClusterOptions& o) {
@@ -41,6 +50,13 @@ std::unique_ptr<Cluster> make_cluster(const std::string& spec, const ClusterOpti
         throw Error("cluster '" + spec + "': the pole and rotate4d options apply only to 5cell, 8cell and 120cell");
     if (!o.bodies_path.empty() && is_named_cluster(spec))
         throw Error("cluster '" + spec + "': a bodies CSV applies only to an OFF file");
+    if (o.up != 'x' && o.up != 'y' && o.up != 'z')
+        throw Error("cluster '" + spec + "': up axis '" + std::string(1, o.up) + "': expected x, y or z");
+    if (o.up != 'y' && is_named_cluster(spec))
+        throw Error("cluster '" + spec + "': the up axis applies only to a file (named clusters are y-up)");
+    if (!o.evolve.empty() && !(is_evolver_file_name(spec) && !is_named_cluster(spec)))
+        throw Error("cluster '" + spec +
+                    "': evolve commands apply only to a Surface Evolver datafile or dump (.fe, .dmp)");
     if (poly) {
         PolytopeOptions po;
         po.pole_cell = o.pole_cell;
@@ -58,7 +74,19 @@ std::unique_ptr<Cluster> make_cluster(const std::string& spec, const ClusterOpti
     if (spec.empty()) throw Error(std::string("cluster: empty name; expected ") + cluster_names_help());
     if (spec.find_first_of("./") == std::string::npos && !std::filesystem::exists(spec))
         throw Error("unknown cluster '" + spec + "': expected " + cluster_names_help());
-    return load_evolver_cluster(spec, o.bodies_path, placement);
+    if (!o.evolve.empty()) {
+        if (!o.bodies_path.empty()) throw Error("cluster '" + spec + "': a bodies CSV applies only to an OFF file");
+        EvolverRunOptions ro;
+        ro.commands = o.evolve;
+        ro.evolver = o.evolver;
+        ro.timeout_s = o.evolve_timeout_s;
+        MeshBuildOptions mo;
+        mo.up = o.up;
+        return load_evolved_cluster(spec, ro, placement, mo);
+    }
+    MeshBuildOptions mo;
+    mo.up = o.up;
+    return load_mesh_cluster(spec, o.bodies_path, placement, mo);
 }
 
 }  // namespace plateau::geometry

@@ -1,8 +1,8 @@
 // Plateau geometry — clusters by name or file, for the command line and scene files.
 //
 // Names: 5cell, 8cell (or hypercube), 120cell, bubble, double-bubble[:RATIO] (RATIO = V2/V1,
-// default 1). Anything else is a Surface Evolver OFF file (with NAME.bodies.csv beside it or
-// the bodies file given).
+// default 1). Anything else is a file: a Surface Evolver datafile (.fe) or dump (.dmp), an OFF
+// file (with NAME.bodies.csv beside it, the bodies file given, or none: open films), PLY or OBJ.
 #pragma once
 
 #include <array>
@@ -26,10 +26,20 @@ struct ClusterOptions {
     std::array<double, 4> left_quaternion{1, 0, 0, 0};  ///< see PolytopeOptions
     /// Files only: the bodies CSV (empty: NAME.bodies.csv).
     std::string bodies_path;
+    /// Surface Evolver datafiles (.fe) only: run Evolver with these commands first and load the
+    /// result (geometry/evolver_run.h; empty: load the datafile as it is).
+    std::string evolve;
+    std::string evolver;  ///< the Evolver program (empty: see EvolverRunOptions)
+    double evolve_timeout_s = 600;
+    /// Files only: the file's axis that points up in the world ('x', 'y' or 'z'; see
+    /// MeshBuildOptions::up).
+    char up = 'y';
 };
 
 /// True if `spec` names a built-in cluster (not a file).
 bool is_named_cluster(const std::string& spec);
+/// True if `spec` has the extension of a cluster file: .fe, .dmp, .off, .ply, .obj (any case).
+bool is_cluster_file_name(const std::string& spec);
 
 /// Builds a cluster by name or from a file. Throws plateau::Error (FileError for files) with a
 /// message naming the cluster, option or file.

@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "geometry/cluster.h"
+#include "geometry/evolver_io.h"
 #include "geometry/sectors.h"
 
 namespace plateau::geometry {
@@ -43,8 +44,14 @@ bool runs(const std::array<int, 3>& t, int a, int b) {
 std::unique_ptr<MeshCluster> MeshCluster::build(std::string name, std::vector<Vec3> positions,
                                                 std::vector<std::array<int, 3>> tris,
                                                 std::vector<std::array<int, 2>> fb, const Placement& placement,
-                                                const std::string& source, std::vector<long> lines) {
+                                                const std::string& source, std::vector<long> lines,
+                                                const MeshBuildOptions& options) {
     auto line_of = [&](size_t t) { return t < lines.size() ? lines[t] : 0L; };
+    PLATEAU_CHECK(options.up == 'x' || options.up == 'y' || options.up == 'z');
+    if (options.up == 'z')
+        for (auto& p : positions) p = {p.x, p.z, -p.y};
+    if (options.up == 'x')
+        for (auto& p : positions) p = {-p.y, p.x, p.z};
     if (tris.size() != fb.size())
         throw FileError(source, 0,
                         std::to_string(tris.size()) + " triangles but " + std::to_string(fb.size()) + " region pairs");
@@ -65,10 +72,12 @@ std::unique_ptr<MeshCluster> MeshCluster::build(std::string name, std::vector<Ve
             throw FileError(source, line_of(t), "facet " + std::to_string(t) + " repeats a vertex (degenerate)");
         if (fb[t][0] < 0 || fb[t][1] < 0)
             throw FileError(source, line_of(t), "facet " + std::to_string(t) + ": negative region id");
-        if (fb[t][0] == fb[t][1])
+        if (fb[t][0] == fb[t][1] && fb[t][0] != 0)
             throw FileError(source, line_of(t),
                             "facet " + std::to_string(t) + ": front and back are both region " +
-                                std::to_string(fb[t][0]) + " (a film separates two different regions)");
+                                std::to_string(fb[t][0]) +
+                                " (a film separates two different regions, or is an open film with air (0) on both "
+                                "sides)");
         // Orientation convention: front > back; flipping the pair flips the winding.
         if (fb[t][0] < fb[t][1]) {
             std::swap(fb[t][0], fb[t][1]);
@@ -99,9 +108,14 @@ std::unique_ptr<MeshCluster> MeshCluster::build(std::string name, std::vector<Ve
     for (const auto& [k, ts] : edges) keys.push_back(k);
     std::sort(keys.begin(), keys.end());  // deterministic order
     Dsu dsu(tris.size());
+    double open_length = 0;  // local units
     for (auto k : keys) {
         const auto& ts = edges[k];
         const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
+        if (ts.size() >= 4 && options.allow_many_films_per_edge) {
+            ++cl->m_many_film_edges;
+            continue;
+        }
         if (ts.size() >= 4) {
             std::string which, at;
             for (size_t i = 0; i < ts.size(); ++i) {
@@ -117,7 +131,10 @@ std::unique_ptr<MeshCluster> MeshCluster::build(std::string name, std::vector<Ve
                                 " is shared by " + std::to_string(ts.size()) + " facets (" + which + "; lines " + at +
                                 "): four or more films meet at one edge, which no soap-film cluster has");
         }
-        if (ts.size() == 1) ++cl->m_open_edges;
+        if (ts.size() == 1) {
+            ++cl->m_open_edges;
+            open_length += (positions[a] - positions[b]).length();
+        }
         if (ts.size() == 2) {
             if (fb[ts[0]] == fb[ts[1]]) {
                 dsu.unite(ts[0], ts[1]);
@@ -150,6 +167,7 @@ std::unique_ptr<MeshCluster> MeshCluster::build(std::string name, std::vector<Ve
     cl->m_placement = resolve_placement(placement, local);
     std::vector<Vec3> world(positions.size());
     for (size_t v = 0; v < positions.size(); ++v) world[v] = cl->m_placement.to_world(positions[v]);
+    cl->m_open_edge_length = open_length * cl->m_placement.scale;
 
     // Volumes (divergence theorem on the local mesh; each triangle's normal points out of front).
     std::vector<double> vol(cl->m_regions.size(), 0.0);
@@ -175,9 +193,12 @@ std::unique_ptr<MeshCluster> MeshCluster::build(std::string name, std::vector<Ve
         }
         return it->second;
     };
+    for (auto& f : cl->m_films) f.area = 0;
     for (size_t t = 0; t < tris.size(); ++t) {
         std::array<int, 3> s{};
         for (int i = 0; i < 3; ++i) s[i] = split_vertex(tri_film[t], tris[t][i]);
+        cl->m_films[size_t(tri_film[t])].area +=
+            0.5 * (world[tris[t][1]] - world[tris[t][0]]).cross(world[tris[t][2]] - world[tris[t][0]]).length();
         mesh.triangles.push_back(s);
         mesh.triangle_film.push_back(tri_film[t]);
         mesh.triangle_front.push_back(fb[t][0]);
@@ -257,7 +278,10 @@ std::unique_ptr<MeshCluster> MeshCluster::build(std::string name, std::vector<Ve
         }
         std::vector<int> fv(films.begin(), films.end()), rv(regs.begin(), regs.end());
         for (size_t i = 0; i < 3 && i < fv.size(); ++i) bd.films[i] = fv[i];
-        for (size_t i = 0; i < 3 && i < rv.size(); ++i) bd.regions[i] = rv[i];
+        for (size_t i = 0; i < 3; ++i) bd.regions[i] = rv[std::min(i, rv.size() - 1)];
+        // Three distinct regions: one sector each. Otherwise (open films) the sectors cannot be
+        // told apart by region, and the angles between consecutive films are kept instead.
+        const bool by_region = rv.size() == 3;
         const bool closed = v == start_vertex && at_vertex[v].size() == 2;
         if (!closed) bd.junctions = {junction_of[start_vertex], junction_of[v]};
         for (int ce : chain) {
@@ -273,7 +297,8 @@ std::unique_ptr<MeshCluster> MeshCluster::build(std::string name, std::vector<Ve
                 u[i] = world[opposite] - p0;
                 pairs[i] = fb[te.tris[i]];
             }
-            bd.sector_angles_deg.push_back(detail::sector_angles_deg(p1 - p0, u, pairs, bd.regions));
+            bd.sector_angles_deg.push_back(by_region ? detail::sector_angles_deg(p1 - p0, u, pairs, bd.regions)
+                                                     : detail::film_angles_deg(p1 - p0, u));
             bd.length += (p1 - p0).length();
         }
         const int id = static_cast<int>(cl->m_borders.size());
@@ -296,9 +321,28 @@ std::unique_ptr<MeshCluster> MeshCluster::build(std::string name, std::vector<Ve
     }
     cl->finish_regions(film_boxes, true);
     cl->m_bvh.build(tri_boxes);
+    const auto open_films =
+        std::count_if(cl->m_films.begin(), cl->m_films.end(), [](const FilmInfo& f) { return f.open(); });
     cl->m_description = "triangle mesh: " + std::to_string(nv) + " vertices, " + std::to_string(tris.size()) +
-                        " triangles, " + std::to_string(cl->bounded_region_count()) + " bodies";
+                        " triangles, " + std::to_string(cl->bounded_region_count()) + " bodies" +
+                        (open_films ? ", " + std::to_string(open_films) + " open film" + (open_films > 1 ? "s" : "") +
+                                          " (air on both sides)"
+                                    : std::string());
     return cl;
+}
+
+void MeshCluster::attach_evolver_facts(std::shared_ptr<const EvolverFacts> facts) {
+    m_evolver = std::move(facts);
+    if (!m_evolver) return;
+    const double s3 = std::pow(m_placement.scale, 3);
+    for (const auto& b : m_evolver->bodies)
+        if (b.region > 0 && b.region < static_cast<int>(m_regions.size()))
+            m_regions[static_cast<size_t>(b.region)].target_volume = b.target_volume * s3;
+    std::string model = m_evolver->model;
+    for (char& c : model) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    m_description = std::string("Surface Evolver ") + (m_evolver->dump ? "dump" : "datafile") +
+                    (m_evolver->dump && !m_evolver->datafile.empty() ? " of " + m_evolver->datafile : "") + " (" +
+                    model + "): " + m_description;
 }
 
 bool MeshCluster::intersect_triangle(int tri, const Ray& ray, double tmin, double tmax, Hit& hit) const {

@@ -187,6 +187,18 @@ EvolverMesh read_evolver(const std::string& off_path, const std::string& bodies_
                             printable(tok[0]) + "'");
     m.facet_count = static_cast<size_t>(nf);
 
+    if (bodies_arg.empty() && !std::filesystem::exists(m.bodies_path)) {
+        // No bodies CSV beside the OFF file: every facet is an open film (air on both sides).
+        m.bodies_path.clear();
+        for (long k = 0; k < nf; ++k)
+            for (size_t j = 1; j + 1 < faces[k].size(); ++j) {
+                m.triangles.push_back({faces[k][0], faces[k][j], faces[k][j + 1]});
+                m.front_back.push_back({0, 0});
+                m.lines.push_back(face_line[k]);
+            }
+        return m;
+    }
+
     // Bodies CSV.
     const std::string& bpath = m.bodies_path;
     const auto blines = read_lines(bpath, "bodies CSV");
@@ -230,10 +242,11 @@ EvolverMesh read_evolver(const std::string& off_path, const std::string& bodies_
             throw FileError(bpath, ln,
                             "facet_index " + std::to_string(idx) + " appears twice (first at line " +
                                 std::to_string(body_line[idx]) + ")");
-        if (front == back)
+        if (front == back && front != 0)
             throw FileError(bpath, ln,
                             "facet " + std::to_string(idx) + ": frontbody and backbody are both " +
-                                std::to_string(front) + " (a film separates two different bodies)");
+                                std::to_string(front) +
+                                " (a film separates two different bodies; 0,0 is an open film with air on both sides)");
         body[idx] = {static_cast<int>(front), static_cast<int>(back)};
         body_line[idx] = ln;
         ++rows;

@@ -30,11 +30,13 @@ struct EvolverMesh {
 /// NAME.bodies.csv for NAME.off.
 std::string default_bodies_path(const std::string& off_path);
 
-/// Reads an OFF file and its bodies CSV (`bodies_path` empty: default_bodies_path). Throws
+/// Reads an OFF file and its bodies CSV (`bodies_path` empty: default_bodies_path; when that file
+/// does not exist, every facet is an open film, region pair (0, 0), and bodies_path is empty). Throws
 /// plateau::FileError naming the file and line for: a missing file, a wrong header, counts that
 /// do not match the content, non-numbers, non-finite coordinates, vertex indices out of range,
 /// polygons with fewer than 3 vertices, a bodies CSV whose rows do not match the facets
-/// (missing, repeated or out-of-range facet indices), negative bodies, frontbody = backbody.
+/// (missing, repeated or out-of-range facet indices), negative bodies, frontbody = backbody
+/// other than 0,0 (an open film).
 EvolverMesh read_evolver(const std::string& off_path, const std::string& bodies_path = "");
 
 /// read_evolver + MeshCluster::build (which adds the non-manifold-edge check). The cluster's
@@ -57,5 +59,24 @@ void write_ply(const std::string& path, const WeldedMesh& mesh);
 /// regions); vertices per film.
 std::string format_obj(const TriangleMesh& mesh);
 void write_obj(const std::string& path, const TriangleMesh& mesh);
+
+/// Reads an ASCII or binary PLY file: vertex x, y, z and face vertex_indices (or vertex_index);
+/// the face properties region_front and region_back (as `cluster export --ply` writes them; also
+/// frontbody and backbody) give the regions, otherwise every face is an open film (0, 0).
+/// Polygons are split into fans from their first vertex. Errors name the file and line (ASCII)
+/// or element (binary).
+EvolverMesh read_ply(const std::string& path);
+
+/// Reads a Wavefront OBJ file: `v` and `f` lines (indices v, v/vt, v//vn, v/vt/vn, negative =
+/// relative); polygons split into fans from their first vertex; vertices with bit-identical
+/// positions merged. The comment `# film N: region_front A region_back B` that
+/// `cluster export --obj` writes after each group gives the regions of the group's faces;
+/// otherwise faces are open films (0, 0).
+EvolverMesh read_obj(const std::string& path);
+
+/// Any mesh file by its extension: .off (+ bodies CSV), .ply, .obj; .fe and .dmp go to
+/// geometry/evolver_io.h. Throws naming the file for an unknown extension.
+std::unique_ptr<MeshCluster> load_mesh_cluster(const std::string& path, const std::string& bodies_path,
+                                               const Placement& placement, const MeshBuildOptions& options = {});
 
 }  // namespace plateau::geometry

@@ -333,6 +333,7 @@ std::unique_ptr<PolytopeCluster> PolytopeCluster::build(Polytope p, const Polyto
         std::vector<double> v(n, 0.0);
         for (size_t f = 0; f < nf; ++f) {
             const double flux = cl->local_flux(static_cast<int>(f), 0, 16);
+            cl->m_films[f].area = cl->local_flux(static_cast<int>(f), 0, 16, true) * std::pow(cl->m_placement.scale, 2);
             v[cl->m_films[f].region_front] += flux / 3;
             v[cl->m_films[f].region_back] -= flux / 3;
         }
@@ -385,7 +386,7 @@ void PolytopeCluster::arc_point(int border, double s, Vec4& x, Vec4& dx) const {
     dx = arc.end * (-std::sin(th) * arc.a + std::cos(th) * arc.b);
 }
 
-double PolytopeCluster::local_flux(int film, int levels, int order) const {
+double PolytopeCluster::local_flux(int film, int levels, int order, bool area) const {
     std::vector<double> gx, gw;
     detail::gauss_legendre_01(order, gx, gw);
     const FilmSurface& surf = m_local[film].surface;
@@ -423,7 +424,7 @@ double PolytopeCluster::local_flux(int film, int levels, int order) const {
                 const Vec4 Xu = (1 / L) * (e1 - X.dot(e1) * X), Xv = (1 / L) * (e2 - X.dot(e2) * X);
                 const Vec3 P = stereographic(X);
                 const Vec3 dA = stereographic_derivative(X, Xu).cross(stereographic_derivative(X, Xv));
-                sum += gw[a] * gw[b] * xi * P.dot(surf.normal_at(P).normalized()) * dA.length();
+                sum += gw[a] * gw[b] * xi * (area ? 1.0 : P.dot(surf.normal_at(P).normalized())) * dA.length();
             }
     }
     return sum;

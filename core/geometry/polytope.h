@@ -75,8 +75,8 @@ public:
 
 private:
     PolytopeCluster() = default;
-    /// ∫ p·n dA over a film in local coordinates (n front → back).
-    double local_flux(int film, int levels, int order) const;
+    /// ∫ p·n dA over a film in local coordinates (n front → back); ∫ dA (its area) when `area`.
+    double local_flux(int film, int levels, int order, bool area = false) const;
     /// Point of a border arc at fraction s on S³ and its tangent (d/ds).
     void arc_point(int border, double s, Vec4& x, Vec4& dx) const;
 

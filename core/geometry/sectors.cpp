@@ -46,6 +46,27 @@ std::array<double, 3> sector_angles_deg(const Vec3& tangent, const std::array<Ve
     return out;
 }
 
+std::array<double, 3> film_angles_deg(const Vec3& tangent, const std::array<Vec3, 3>& in_film) {
+    const Vec3 e = tangent.normalized();
+    std::array<Vec3, 3> u;
+    for (int f = 0; f < 3; ++f) u[f] = (in_film[f] - in_film[f].dot(e) * e).normalized();
+    std::array<double, 3> phi{};
+    for (int f = 1; f < 3; ++f) {
+        phi[f] = std::atan2(u[0].cross(u[f]).dot(e), u[0].dot(u[f]));
+        if (phi[f] < 0) phi[f] += 2 * std::numbers::pi;
+    }
+    std::array<int, 3> order{0, 1, 2};
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return phi[a] < phi[b]; });
+    std::array<double, 3> out{};
+    for (int s = 0; s < 3; ++s) {
+        const int f = order[s], g = order[(s + 1) % 3];
+        double angle = std::atan2(u[f].cross(u[g]).dot(e), u[f].dot(u[g]));
+        if (angle < 0) angle += 2 * std::numbers::pi;
+        out[s] = angle * 180.0 / std::numbers::pi;
+    }
+    return out;
+}
+
 void gauss_legendre_01(int n, std::vector<double>& nodes, std::vector<double>& weights) {
     nodes.assign(n, 0);
     weights.assign(n, 0);

@@ -21,6 +21,11 @@ std::array<double, 3> sector_angles_deg(const Vec3& tangent, const std::array<Ve
                                         const std::array<std::array<int, 2>, 3>& pairs,
                                         const std::array<int, 3>& regions);
 
+/// The three angles in degrees between consecutive films around an edge where three films meet,
+/// in their counter-clockwise order about `tangent` starting from film 0 (they add up to 360).
+/// For borders whose sectors cannot be told apart by region (open films: air everywhere).
+std::array<double, 3> film_angles_deg(const Vec3& tangent, const std::array<Vec3, 3>& in_film);
+
 /// Gauss–Legendre nodes and weights on [0, 1].
 void gauss_legendre_01(int n, std::vector<double>& nodes, std::vector<double>& weights);
 

@@ -6,7 +6,9 @@
 //   * Every film separates two regions, region_front > region_back. Its normal (geometric and
 //     shading) points out of region_front into region_back — for films on the outside of the
 //     cluster, out of the bubble into the air (Surface Evolver's convention: a facet's right-hand
-//     normal points out of its frontbody).
+//     normal points out of its frontbody). The one exception is an open film (a film spanning a
+//     wire frame, bounding no bubble): air on both sides, region_front = region_back = 0, and
+//     its normal is the orientation its file gave it.
 //   * World coordinates = scale · local + translation (local: projection space for polytopes,
 //     bubble units for the analytic bubbles, file units for meshes).
 #pragma once
@@ -45,8 +47,12 @@ struct Hit {
 /// A film: one connected soap film between two regions.
 struct FilmInfo {
     int id = -1;
-    int region_front = -1;  ///< > region_back
+    int region_front = -1;  ///< > region_back, or both 0 for an open film
     int region_back = -1;
+    /// World area (exact for the analytic bubbles, Gauss–Legendre on the exact surface for
+    /// polytopes, the sum of the triangles for meshes).
+    double area = std::numeric_limits<double>::quiet_NaN();
+    bool open() const { return region_front == 0 && region_back == 0; }
 };
 
 /// A region of space: the outer region (0) or a bubble.
@@ -55,6 +61,9 @@ struct RegionInfo {
     bool bounded = false;  ///< false only for region 0
     /// World volume; +infinity for the outer region.
     double volume = std::numeric_limits<double>::infinity();
+    /// The volume the cluster's file prescribes for it (a Surface Evolver body's `volume`), in
+    /// world units; NaN when none is prescribed.
+    double target_volume = std::numeric_limits<double>::quiet_NaN();
     /// Polytopes: rank of the angular distance of the cell centre from the outer cell's centre
     /// (0 = the outer region; 1, 2, ... inward). Meshes and analytic bubbles: number of films
     /// crossed to reach the outside.
@@ -69,10 +78,14 @@ struct RegionInfo {
 /// A Plateau border: a curve along which three films meet.
 struct Border {
     std::array<int, 3> films{-1, -1, -1};
-    std::array<int, 3> regions{-1, -1, -1};  ///< ascending
-    std::array<int, 2> junctions{-1, -1};    ///< four-fold vertices at its ends; -1 for a closed loop
+    /// Ascending. Where open films meet, fewer than three regions meet: the distinct regions
+    /// come first, the rest repeat the last (all 0 where three open films meet).
+    std::array<int, 3> regions{-1, -1, -1};
+    std::array<int, 2> junctions{-1, -1};  ///< four-fold vertices at its ends; -1 for a closed loop
     /// Sector angles in degrees sampled along the border: sample k gives, for regions[0..2], the
-    /// angle between the two films that bound that region (the three add up to 360).
+    /// angle between the two films that bound that region (the three add up to 360). Where the
+    /// three regions are not distinct (open films), the three angles between consecutive films
+    /// in their order around the border.
     std::vector<std::array<double, 3>> sector_angles_deg;
     double length = 0;  ///< world length (exact for analytic clusters, polyline length for meshes)
 };

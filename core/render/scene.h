@@ -26,13 +26,17 @@ class Cluster;
 namespace plateau::render {
 
 struct ClusterSettings {
-    std::string spec = "120cell";  ///< a cluster name (5cell, 8cell, 120cell, ...) or a mesh file
-    std::string bodies;            ///< the bodies CSV of a mesh file ("" = beside it)
+    std::string spec =
+        "120cell";       ///< a cluster name (5cell, 8cell, 120cell, ...) or a file (.fe, .dmp, .off, .ply, .obj)
+    std::string bodies;  ///< the bodies CSV of a mesh file ("" = beside it)
     double scale = 1;
     Imath::V3d position{0, 0, 0};
     int pole = -1;
     std::array<double, 6> rotate4d_deg{};          ///< xy, xz, xw, yz, yw, zw
     std::array<double, 4> quaternion{1, 0, 0, 0};  ///< left multiplication after rotate4d
+    char up = 'y';                                 ///< files: the file's axis that points up ('x', 'y', 'z')
+    std::string evolve;             ///< a Surface Evolver datafile: commands Evolver runs first ("" = none)
+    double evolve_timeout_s = 600;  ///< seconds before that Evolver run fails
 };
 
 struct SceneSettings {

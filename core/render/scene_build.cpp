@@ -86,6 +86,9 @@ geometry::ClusterOptions cluster_options(const ClusterSettings& c) {
     co.rotate4d_deg = c.rotate4d_deg;
     co.left_quaternion = c.quaternion;
     co.bodies_path = c.bodies;
+    co.evolve = c.evolve;
+    co.up = c.up;
+    co.evolve_timeout_s = c.evolve_timeout_s;
     return co;
 }
 

@@ -9,6 +9,7 @@
 #include "common/json_reader.h"
 #include "common/parse.h"
 #include "geometry/cluster_factory.h"
+#include "geometry/evolver_io.h"
 #include "render/presets.h"
 #include "render/scene.h"
 
@@ -48,9 +49,21 @@ void parse_cluster(JsonObject o, ClusterSettings& c, const std::string& base_dir
         c.spec = resolve_path(o.get_string("file", ""), base_dir);
     else
         c.spec = o.get_string("name", c.spec);
-    if (!has_file && !geometry::is_named_cluster(c.spec))
-        o.fail("name", "'" + c.spec + "' is not a cluster name (" + geometry::cluster_names_help() +
-                           "); use \"file\" for a mesh");
+    if (!has_file && !geometry::is_named_cluster(c.spec)) {
+        // A Surface Evolver file (or another mesh) may be given as the name too.
+        if (!geometry::is_cluster_file_name(c.spec))
+            o.fail("name", "'" + c.spec + "' is not a cluster name (" + geometry::cluster_names_help() +
+                               "); use \"file\" for a mesh");
+        c.spec = resolve_path(c.spec, base_dir);
+    }
+    c.up = o.get_choice("up", std::string(1, c.up), {"x", "y", "z"})[0];
+    if (c.up != 'y' && geometry::is_named_cluster(c.spec))
+        o.fail("up", "applies only to a cluster file (named clusters are y-up)");
+    c.evolve = o.get_string("evolve", c.evolve);
+    if (!c.evolve.empty() && !(geometry::is_evolver_file_name(c.spec) && !geometry::is_named_cluster(c.spec)))
+        o.fail("evolve",
+               "Evolver commands apply only to a Surface Evolver datafile or dump (.fe, .dmp), not '" + c.spec + "'");
+    c.evolve_timeout_s = o.get_number("evolve_timeout_s", c.evolve_timeout_s, 0, 1e6, true);
     c.bodies = resolve_path(o.get_string("bodies", ""), base_dir);
     c.scale = o.get_number("scale", c.scale, 0, 1e6, true);
     c.position = v3(o.get_numbers("position", vec(c.position), 3));

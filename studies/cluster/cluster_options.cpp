@@ -23,6 +23,9 @@ void add_cluster_options(CLI::App* sub, ClusterOptionText& t, bool positional) {
                     "unit: centre the cluster's box at the origin and scale its largest half-extent to 1 (default for "
                     "named clusters); none: keep the cluster's own units (default for files)");
     sub->add_option("--pole", t.pole, "polytopes: the cell whose centre is the projection pole (default: (0,0,0,1))");
+    sub->add_option("--up", t.up,
+                    "files: the file's axis that points up (x, y or z; Surface Evolver files are usually z-up; "
+                    "default y: the coordinates as they are)");
     sub->add_option("--rotate4d", t.rotate4d,
                     "polytopes: 4D rotation before projection, six angles in degrees in the planes xy,xz,xw,yz,yw,zw");
 }
@@ -42,6 +45,10 @@ std::unique_ptr<geometry::Cluster> make_cluster_from(const ClusterOptionText& t)
             o.fit = geometry::Placement::Fit::None;
         else
             throw Error("--fit: '" + t.fit + "': expected unit or none");
+    }
+    if (!t.up.empty()) {
+        if (t.up != "x" && t.up != "y" && t.up != "z") throw Error("--up: '" + t.up + "': expected x, y or z");
+        o.up = t.up[0];
     }
     if (!t.pole.empty()) o.pole_cell = static_cast<int>(parse_int(t.pole, "--pole", 0, 1000000));
     if (!t.rotate4d.empty()) {

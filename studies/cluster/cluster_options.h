@@ -14,10 +14,10 @@ class App;
 namespace plateau::cli {
 
 struct ClusterOptionText {
-    std::string spec, bodies, scale = "1", translate = "0,0,0", fit, pole, rotate4d;
+    std::string spec, bodies, scale = "1", translate = "0,0,0", fit, pole, rotate4d, up;
 };
 
-/// Adds --bodies, --scale, --translate, --fit, --pole, --rotate4d; and the cluster itself as a
+/// Adds --bodies, --scale, --translate, --fit, --pole, --rotate4d, --up; and the cluster itself as a
 /// positional argument (`positional`) or as --cluster.
 void add_cluster_options(CLI::App* sub, ClusterOptionText& text, bool positional);
 

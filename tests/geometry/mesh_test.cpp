@@ -214,15 +214,17 @@ TEST(MeshIo, BadInputNamesTheFileAndLine) {
     EXPECT_EQ(load(kTetraOff, "facet_index,frontbody,backbody\n0,1,0\n1,1,0\n1,1,0\n3,1,0\n"),
               csv + ":4: facet_index 1 appears twice (first at line 3)");
     EXPECT_EQ(load(kTetraOff, "facet_index,frontbody,backbody\n0,1,0\n1,1,1\n2,1,0\n3,1,0\n"),
-              csv + ":3: facet 1: frontbody and backbody are both 1 (a film separates two different bodies)");
+              csv +
+                  ":3: facet 1: frontbody and backbody are both 1 (a film separates two different bodies; 0,0 is an "
+                  "open film with air on both sides)");
     EXPECT_EQ(load(kTetraOff, "facet,front,back\n0,1,0\n"),
               csv + ":1: expected the header 'facet_index,frontbody,backbody', found 'facet,front,back'");
     EXPECT_EQ(load(kTetraOff, "facet_index,frontbody,backbody\n0,2,0\n1,2,0\n2,2,0\n3,2,0\n"),
               csv + ": body 1 is used by no facet, but body 2 is: bodies must be numbered 1..B without gaps");
+    // Without a bodies CSV beside it, every facet is an open film (air on both sides).
     fs::remove(csv);
-    EXPECT_EQ(error_of([&] { make_cluster(off); }), csv + ": cannot open bodies CSV: no such file");
-    EXPECT_EQ(error_of([&] { make_cluster(dir.path("")); }),
-              dir.path("") + ": cannot open OFF mesh: not a regular file");
+    EXPECT_EQ(make_cluster(off)->bounded_region_count(), 0);
+    EXPECT_EQ(error_of([&] { make_cluster(dir.path("")); }), dir.path("") + ": cannot open mesh: not a regular file");
 }
 
 // Four films along one edge: the edge (0, 1) is shared by four triangles.
@@ -242,7 +244,7 @@ TEST(MeshIo, UnknownNamesAndOptionsAreErrors) {
     EXPECT_EQ(
         error_of([] { make_cluster("120cel"); }),
         "unknown cluster '120cel': expected 5cell, 8cell (hypercube), 120cell, bubble, double-bubble[:V2/V1], or a "
-        "Surface Evolver .off file");
+        "file: a Surface Evolver datafile (.fe) or dump (.dmp), .off (+ bodies CSV), .ply, .obj");
     ClusterOptions o;
     o.pole_cell = 2;
     EXPECT_THROW(make_cluster("bubble", o), Error);

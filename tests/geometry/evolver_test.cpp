@@ -1,0 +1,411 @@
+// Surface Evolver files: dumps and datafiles read against Evolver's own figures, open films and
+// wire frames, Evolver's face splitting and orientation rules, its syntax, and bad input.
+//
+// Independent references: the NAME.evolver.txt beside each dump holds what Surface Evolver 2.70
+// printed for the surface it dumped (total_area, body volumes, with 17 significant digits;
+// scripts/make-evolver-dumps.sh made them with Evolver itself), and closed forms (a regular
+// polygon's perimeter, the cube frame's edge length, boxes of unit cubes).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "common/error.h"
+#include "geometry/cluster_factory.h"
+#include "geometry/evolver_io.h"
+#include "geometry/mesh_io.h"
+#include "support/error_of.h"
+
+using namespace plateau;
+using namespace plateau::geometry;
+namespace fs = std::filesystem;
+using plateau::test::error_of;
+
+namespace {
+
+const std::string kTests = std::string(PLATEAU_TEST_DATA_DIR) + "/evolver/";
+const std::string kData = std::string(PLATEAU_DATA_DIR) + "/evolver/";
+
+/// What Evolver printed for a dump (NAME.evolver.txt).
+struct Figures {
+    double total_area = NAN;
+    std::map<long, double> volume, target, pressure;
+    long vertices = -1, edges = -1, facets = -1, bodies = -1;
+};
+
+Figures figures(const std::string& path) {
+    std::ifstream in(path);
+    EXPECT_TRUE(in) << path;
+    Figures f;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream s(line);
+        std::string key;
+        s >> key;
+        if (key == "total_area") s >> f.total_area;
+        if (key == "counts") s >> f.vertices >> f.edges >> f.facets >> f.bodies;
+        if (key == "body") {
+            long id = 0;
+            double v = 0, t = 0, p = 0;
+            s >> id >> v >> t >> p;
+            f.volume[id] = v;
+            f.target[id] = t;
+            f.pressure[id] = p;
+        }
+    }
+    return f;
+}
+
+std::unique_ptr<MeshCluster> load(const std::string& path) {
+    Placement none;
+    none.fit = Placement::Fit::None;
+    return load_evolver_file_cluster(path, none);
+}
+
+double total_area(const Cluster& c) {
+    double a = 0;
+    for (const auto& f : c.films()) a += f.area;
+    return a;
+}
+
+std::vector<double> all_angles(const Cluster& c) {
+    std::vector<double> a;
+    for (const auto& b : c.borders())
+        for (const auto& s : b.sector_angles_deg) a.insert(a.end(), s.begin(), s.end());
+    return a;
+}
+
+void expect_rel(double got, double want, double tol, const std::string& what) {
+    EXPECT_LE(std::abs(got - want), tol * std::abs(want)) << what << ": " << got << " vs Evolver's " << want;
+}
+
+/// Evolver's figures for a dump against Plateau's reading of it: total area and every body's
+/// volume to 1e-9 relative, and the element counts.
+void expect_matches_evolver(const std::string& dmp, const std::string& txt) {
+    SCOPED_TRACE(dmp);
+    const Figures f = figures(txt);
+    const auto c = load(dmp);
+    const EvolverFacts* facts = c->evolver_facts();
+    ASSERT_TRUE(facts);
+    EXPECT_TRUE(facts->dump);
+    expect_rel(total_area(*c), f.total_area, 1e-9, "total area");
+    EXPECT_EQ(c->bounded_region_count(), f.bodies);
+    EXPECT_EQ(static_cast<long>(facts->file_faces), f.facets);
+    EXPECT_EQ(static_cast<long>(facts->file_edges), f.edges);
+    for (const auto& b : facts->bodies) {
+        ASSERT_TRUE(f.volume.count(b.id));
+        expect_rel(c->regions()[size_t(b.region)].volume, f.volume.at(b.id), 1e-9, "body " + std::to_string(b.id));
+        // The dump's own /*actual:*/ volume (15 digits) and its prescribed volume.
+        expect_rel(b.volume, f.volume.at(b.id), 1e-12, "dump's actual volume of body " + std::to_string(b.id));
+        expect_rel(b.target_volume, f.target.at(b.id), 1e-12, "target volume of body " + std::to_string(b.id));
+        expect_rel(c->regions()[size_t(b.region)].target_volume, f.target.at(b.id), 1e-12, "region target");
+    }
+}
+
+}  // namespace
+
+TEST(EvolverFile, DumpsMatchEvolversAreaAndVolumes) {
+    for (const char* name : {"cube_r1", "cat_open", "octa_frame", "skew_box", "tetra_plus", "tetra_minus"})
+        expect_matches_evolver(kTests + name + ".dmp", kTests + name + ".evolver.txt");
+}
+
+TEST(EvolverFile, ShippedClustersMatchEvolversAreaAndVolumes) {
+    for (const char* name : {"cluster5", "cubeframe"})
+        expect_matches_evolver(kData + name + ".dmp", kData + name + ".evolver.txt");
+}
+
+// Evolver's cat.fe relaxed as its own gogo4 sets it up (zmax 0.55, rmax cosh(zmax)), refined
+// twice: one open film, no bodies, its two rings of fixed boundary vertices (coordinates from
+// the dump's /* ( x y z ) */ comments) the free edges: 6·2² = 24 per ring, on circles of
+// radius rmax — each ring nearly a regular 24-gon of perimeter 2·24·rmax·sin(π/24) (Evolver
+// extrapolates the parameters of new boundary vertices, so they are not exactly evenly
+// spaced; the perimeter is stationary under such shifts, hence within 1e-9).
+TEST(EvolverFile, OpenCatenoidLoadsWithItsFreeEdgesCounted) {
+    const auto c = load(kTests + "cat_open.dmp");
+    EXPECT_EQ(c->bounded_region_count(), 0);
+    ASSERT_EQ(c->films().size(), 1u);
+    EXPECT_TRUE(c->films()[0].open());
+    EXPECT_EQ(c->films()[0].region_front, 0);
+    EXPECT_EQ(c->open_edge_count(), 48u);
+    const double rmax = std::cosh(0.55);
+    const double perimeters = 2 * 24 * 2 * rmax * std::sin(std::numbers::pi / 24);
+    EXPECT_NEAR(c->open_edge_length(), perimeters, 1e-9 * perimeters);
+    EXPECT_TRUE(c->borders().empty());  // no edge where three films meet: no angles
+    EXPECT_EQ(c->orientation_conflict_count(), 0u);
+    // Every ring vertex lies on its circle (|z| = zmax, x² + y² = rmax²).
+    const auto& m = c->mesh();
+    size_t on_rings = 0;
+    for (const auto& p : m.positions)
+        if (std::abs(std::abs(p.z) - 0.55) < 1e-12) {
+            EXPECT_NEAR(std::hypot(p.x, p.y), rmax, 1e-12);
+            ++on_rings;
+        }
+    EXPECT_EQ(on_rings, 48u);
+}
+
+// The film on a cube frame: 13 open films meeting in threes along 12 Plateau borders, four of
+// them at each corner of the central square; the frame's 12 edges of length 2 are the free
+// edges (total 24), refined three times (96 edges).
+TEST(EvolverFile, FrameFilmMeasuresAnglesOnlyWhereThreeFilmsMeet) {
+    const auto c = load(kData + "cubeframe.dmp");
+    EXPECT_EQ(c->bounded_region_count(), 0);
+    EXPECT_EQ(c->films().size(), 13u);
+    for (const auto& f : c->films()) EXPECT_TRUE(f.open());
+    EXPECT_EQ(c->borders().size(), 12u);
+    EXPECT_EQ(c->junctions().size(), 4u);
+    EXPECT_EQ(c->open_edge_count(), 96u);
+    EXPECT_NEAR(c->open_edge_length(), 24.0, 1e-12);
+    size_t triple_edges = 0;
+    for (const auto& b : c->borders()) {
+        EXPECT_EQ(b.regions, (std::array<int, 3>{0, 0, 0}));
+        triple_edges += b.sector_angles_deg.size();
+        for (const auto& s : b.sector_angles_deg) EXPECT_NEAR(s[0] + s[1] + s[2], 360.0, 1e-9);
+    }
+    const AngleStats s = angle_stats(all_angles(*c));
+    EXPECT_EQ(s.count, 3 * triple_edges);
+    // Plateau's 120°, to the flat-triangle error of this triangulation.
+    EXPECT_NEAR(s.median, 120.0, 1.0);
+    EXPECT_LT(s.max_deviation_from_120, 8.0);
+}
+
+// Faces of more than three edges: Evolver adds a vertex at the mean of the face's vertices and
+// one triangle per edge. Evolver's own area and volume of skew_box.fe right after loading
+// (skew_box.evolver.txt) need exactly that split (the faces are not planar).
+TEST(EvolverFile, FacesOfFourOrMoreEdgesAreSplitAsEvolverSplitsThem) {
+    const Figures f = figures(kTests + "skew_box.evolver.txt");
+    const auto c = load(kTests + "skew_box.fe");
+    const EvolverFacts* facts = c->evolver_facts();
+    ASSERT_TRUE(facts);
+    EXPECT_FALSE(facts->dump);
+    EXPECT_EQ(facts->added_centres, 6u);
+    EXPECT_EQ(c->mesh().triangle_count(), 5u + 4 + 4 + 4 + 4 + 5);
+    EXPECT_EQ(static_cast<long>(c->mesh().triangle_count()), f.facets);
+    expect_rel(total_area(*c), f.total_area, 1e-12, "area");
+    expect_rel(c->regions()[1].volume, f.volume.at(1), 1e-12, "volume");
+    EXPECT_EQ(c->regions()[1].target_volume, 2.2);
+    EXPECT_EQ(facts->parameters.size(), 1u);
+    EXPECT_EQ(facts->parameters[0].first, "height");
+}
+
+// Evolver's rule: a face listed with + in a body has its right-hand normal pointing out of the
+// body; with −, into it. tetra_minus.fe reverses face 1's loop and lists it with −: the same
+// surface as tetra_plus.fe, the volume Evolver printed for both.
+TEST(EvolverFile, MinusSignInABodyFlipsThatFace) {
+    const EvolverSurface plus = read_evolver_file(kTests + "tetra_plus.fe");
+    const EvolverSurface minus = read_evolver_file(kTests + "tetra_minus.fe");
+    ASSERT_EQ(plus.face_ids[0], 1);
+    ASSERT_EQ(minus.face_ids[0], 1);
+    EXPECT_EQ(plus.front_back[0], (std::array<int, 2>{1, 0}));   // + : body 1 is its front
+    EXPECT_EQ(minus.front_back[0], (std::array<int, 2>{0, 1}));  // − : body 1 is its back
+    for (const char* name : {"tetra_plus", "tetra_minus"}) {
+        SCOPED_TRACE(name);
+        const Figures f = figures(kTests + name + ".evolver.txt");
+        const auto c = load(kTests + name + ".fe");
+        expect_rel(c->regions()[1].volume, 1.0 / 6, 1e-15, "volume");
+        expect_rel(c->regions()[1].volume, f.volume.at(1), 1e-12, "Evolver's volume");
+        // After loading, face 1 (on z = 1) has its normal out of body 1, along −z.
+        const auto& m = c->mesh();
+        const auto& T = m.triangles[0];
+        const Vec3 n = (m.positions[T[1]] - m.positions[T[0]]).cross(m.positions[T[2]] - m.positions[T[0]]);
+        EXPECT_LT(n.z, 0);
+        EXPECT_EQ(m.triangle_front[0], 1);
+        EXPECT_EQ(c->orientation_conflict_count(), 0u);
+    }
+}
+
+// A QUADRATIC dump: the midpoint vertices are dropped, the note says so, and the flat
+// triangles' area is below Evolver's curved one (a convex body: each flat triangle is inside
+// its curved patch), within 10 % for this coarse surface (96 faces).
+TEST(EvolverFile, QuadraticDumpKeepsTheCornerVertices) {
+    const Figures f = figures(kTests + "cube_quadratic.evolver.txt");
+    const auto c = load(kTests + "cube_quadratic.dmp");
+    const EvolverFacts* facts = c->evolver_facts();
+    ASSERT_TRUE(facts);
+    EXPECT_EQ(facts->model, "quadratic");
+    ASSERT_FALSE(facts->notes.empty());
+    EXPECT_NE(facts->notes[0].find("QUADRATIC model: the films are the flat triangles between the corner vertices"),
+              std::string::npos);
+    // Corners only: V − E + F = 2 for the sphere-like surface.
+    const long V = static_cast<long>(c->mesh().vertex_count()), F = static_cast<long>(c->mesh().triangle_count());
+    EXPECT_EQ(V - f.edges + F, 2);
+    EXPECT_LT(total_area(*c), f.total_area);
+    EXPECT_GT(total_area(*c), 0.9 * f.total_area);
+}
+
+// The datafile of the shipped cluster: boxes of unit cubes, so volumes 1, 1, 2, 4, 4 exactly.
+TEST(EvolverFile, ClusterDatafileHasTheVolumesOfItsBoxes) {
+    const auto c = load(kData + "cluster5.fe");
+    ASSERT_EQ(c->bounded_region_count(), 5);
+    const double v[] = {1, 1, 2, 4, 4}, target[] = {0.6, 1.0, 1.5, 2.6, 3.4};
+    for (int r = 1; r <= 5; ++r) {
+        EXPECT_NEAR(c->regions()[size_t(r)].volume, v[r - 1], 1e-14) << r;
+        EXPECT_EQ(c->regions()[size_t(r)].target_volume, target[r - 1]) << r;
+    }
+    EXPECT_EQ(c->films().size(), 13u);
+    EXPECT_EQ(c->borders().size(), 14u);
+    EXPECT_EQ(c->junctions().size(), 7u);
+    EXPECT_EQ(c->open_edge_count(), 0u);
+    EXPECT_EQ(c->orientation_conflict_count(), 0u);
+}
+
+// Evolver's lexical rules (manual, "General syntax"): /* */ and // comments, a trailing
+// backslash splicing lines, commas, colons and semicolons as whitespace, case-insensitive
+// keywords, #define macros, a sign after whitespace starting a new expression ("0 -rad 0"),
+// D exponents, hex numbers, expressions with PARAMETERs and pi.
+TEST(EvolverFile, ReadsEvolversSyntax) {
+    const char* text =
+        "// a datafile\n"
+        "PARAMETER rad = 2   /* radius */\n"
+        "parameter half = rad/2\n"
+        "#define TOP 0x3\n"
+        "Vertices\n"
+        "1  rad 0 0  fixed  // comment\n"
+        "2  0 -rad 0 constraint 1 2\n"
+        "3, 0, 0, TOP\n"
+        "4  -half*2 +0.5D1 sqrt(4)-2\n"
+        "EDGES\n"
+        "1 1 2 ;\n"
+        "2 2 3 :\n"
+        "3 3 1 color red\n"
+        "4 1 4\n"
+        "5 4 2 tension 0\n"
+        "Facets\n"
+        "1 1 2 3 \\\n"
+        "  color green\n"
+        "2 -1 4 5\n"
+        "read\n"
+        "this is not read: g 5\n";
+    EvolverSurface s;
+    ASSERT_EQ(error_of([&] { s = parse_evolver_file(text, "syntax.fe"); }), "(no error)");
+    ASSERT_EQ(s.positions.size(), 4u);
+    EXPECT_EQ(s.positions[0], Vec3(2, 0, 0));
+    EXPECT_EQ(s.positions[1], Vec3(0, -2, 0));
+    EXPECT_EQ(s.positions[2], Vec3(0, 0, 3));
+    EXPECT_EQ(s.positions[3], Vec3(-2, 5, 0));
+    ASSERT_EQ(s.triangles.size(), 2u);
+    EXPECT_EQ(s.triangles[1], (std::array<int, 3>{1, 0, 3}));  // −1 runs 2 → 1
+    EXPECT_EQ(s.lines[0], 17);
+    EXPECT_EQ(s.lines[1], 19);
+    EXPECT_EQ(s.facts.open_faces, 2u);
+    ASSERT_EQ(s.facts.parameters.size(), 2u);
+    EXPECT_EQ(s.facts.parameters[1].second, 1.0);
+}
+
+// A datafile's boundary formulas (plain arithmetic in p1 and PARAMETERs) place its boundary
+// vertices, as in Evolver's cat.fe: x = RMAX cos p1, y = RMAX sin p1, z = ±ZMAX.
+TEST(EvolverFile, DatafileBoundaryFormulasPlaceTheirVertices) {
+    const char* text =
+        "PARAMETER RMAX = 1.5088795\nPARAMETER ZMAX = 1.0\n"
+        "boundary 1 parameters 1\nx1: RMAX * cos(p1)\nx2: RMAX * sin(p1)\nx3: ZMAX\n"
+        "boundary 2 parameters 1 x1: RMAX * cos(p1) x2: RMAX * sin(p1) x3: -ZMAX\n"
+        "vertices\n1 0.00 boundary 1 fixed\n2 2*pi/3 boundary 1 fixed\n3 4*pi/3 boundary 1 fixed\n"
+        "4 0.00 boundary 2 fixed\n5 2*pi/3 boundary 2 fixed\n6 4*pi/3 boundary 2 fixed\n"
+        "edges\n1 1 2 boundary 1 fixed\n2 2 3 boundary 1\n3 3 1 boundary 1\n4 4 5 boundary 2\n5 5 6 boundary 2\n"
+        "6 6 4 boundary 2\n7 1 4\n8 2 5\n9 3 6\n"
+        "faces\n1 1 8 -4 -7\n2 2 9 -5 -8\n3 3 7 -6 -9\n";
+    EvolverSurface s;
+    ASSERT_EQ(error_of([&] { s = parse_evolver_file(text, "rings.fe"); }), "(no error)");
+    const double R = 1.5088795;
+    for (int k = 0; k < 3; ++k) {
+        const double a = 2 * std::numbers::pi * k / 3;
+        EXPECT_NEAR(s.positions[size_t(k)].x, R * std::cos(a), 1e-15);
+        EXPECT_NEAR(s.positions[size_t(k)].y, R * std::sin(a), 1e-15);
+        EXPECT_EQ(s.positions[size_t(k)].z, 1.0);
+    }
+    EXPECT_EQ(s.triangles.size(), 12u);  // three quads split at their centres
+    EXPECT_EQ(s.facts.added_centres, 3u);
+    // A formula that is not plain arithmetic is refused, naming the line and pointing to Evolver.
+    const std::string bad = std::string(text).replace(std::string(text).find("x3: ZMAX"), 8, "x3: zfix");
+    EXPECT_EQ(error_of([&] { parse_evolver_file(bad, "rings.fe"); }),
+              "rings.fe:9: vertex 1 is on boundary 1, whose formula X3 (line 6) Plateau cannot evaluate: 'zfix', "
+              "which is not a number, a PARAMETER, pi or a math function. Plateau evaluates plain arithmetic "
+              "(numbers, + - * / ^, math functions, pi, PARAMETERs, p1..); let Evolver place the vertices: plateau "
+              "cluster evolve rings.fe");
+}
+
+// Malformed files: one error naming the file and line (Plateau never guesses).
+TEST(EvolverFile, MalformedFilesNameTheFileAndLine) {
+    const std::string head = "vertices\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n";
+    const std::string edges = "edges\n1 1 2\n2 2 3\n3 3 1\n";
+    auto err = [](const std::string& t) { return error_of([&] { parse_evolver_file(t, "bad.fe"); }); };
+    EXPECT_EQ(err(head + edges + "faces\n1 1 2 3\n"), "(no error)");
+    // A truncated section, a truncated file.
+    EXPECT_EQ(err(head + edges + "faces\n"), "bad.fe:10: the faces section is empty: the file ends there (truncated?)");
+    EXPECT_EQ(err(head + edges),
+              "bad.fe:9: no faces: the file ends after its edges (Plateau needs the faces section; a "
+              "truncated file?)");
+    EXPECT_EQ(err(head + edges + "faces\n1 1 2 3\nbodies\n1 1 \\\n"),
+              "bad.fe:13: the file ends after a line continued with a backslash: the file is truncated");
+    // References to missing elements.
+    EXPECT_EQ(err(head + "edges\n1 1 2\n2 2 9\n"), "bad.fe:8: edge 2: vertex 9 is not defined");
+    EXPECT_EQ(err(head + edges + "faces\n1 1 2 7\n"), "bad.fe:11: face 1: edge 7 is not defined");
+    EXPECT_EQ(err(head + edges + "faces\n1 1 2 3\nbodies\n1 1 2\n"), "bad.fe:13: body 1: face 2 is not defined");
+    // A face loop that does not close.
+    EXPECT_EQ(err(head + edges + "faces\n1 1 -2 3\n"),
+              "bad.fe:11: face 1: the edge loop does not close: edge 1 ends at vertex 2 but the next edge -2 starts at "
+              "vertex 3");
+    EXPECT_EQ(err(head + edges + "faces\n1 1 2\n"), "bad.fe:11: face 1 has 2 edges: a face needs at least 3");
+    // Unknown and unsupported model keywords.
+    EXPECT_EQ(err("QUADRATC\n" + head + edges + "faces\n1 1 2 3\n"),
+              "bad.fe:1: unknown keyword 'quadratc' in the top section (did you mean 'quadratic'?)");
+    EXPECT_EQ(err("TORUS\n" + head),
+              "bad.fe:1: the torus model (TORUS) is not supported: Plateau reads soapfilm "
+              "surfaces in ordinary 3D space (no torus, no symmetry group, no string model)");
+    EXPECT_NE(err("symmetry_group \"rotate\"\n" + head).find("bad.fe:1: a symmetry group (SYMMETRY_GROUP)"),
+              std::string::npos);
+    EXPECT_NE(err("STRING\n" + head).find("bad.fe:1: the string model (STRING) is not supported"), std::string::npos);
+    EXPECT_NE(err("space_dimension 4\n" + head).find("bad.fe:1: a space of dimension other than 3 (SPACE_DIMENSION 4)"),
+              std::string::npos);
+    // Bodies: a face listed twice with the same sign, or with both signs.
+    EXPECT_EQ(err(head + edges + "faces\n1 1 2 3\nbodies\n1 1\n2 1\n"),
+              "bad.fe:14: body 2: face 1 is already listed with + in body 1 (one body on each side of a face)");
+    EXPECT_EQ(err(head + edges + "faces\n1 1 2 3\nbodies\n1 1 -1\n"),
+              "bad.fe:13: body 1 lists face 1 with both signs (a face separates two different bodies)");
+    // Lexical errors and numbers.
+    EXPECT_EQ(err("/* never closed\n" + head), "bad.fe:1: unterminated comment: '/*' without a closing '*/'");
+    EXPECT_EQ(err("vertices\n1 0 0\n"), "bad.fe:2: vertex 1: expected 3 coordinates, found 2");
+    EXPECT_EQ(err("vertices\n1 0 0 0\n1 1 0 0\n"), "bad.fe:3: vertex 1 is defined twice (first at line 2)");
+    EXPECT_EQ(err("vertices\n1 0 rmax 0\n"),
+              "bad.fe:2: vertex 1: expected 3 coordinates, found 1 before 'rmax' (not a number, PARAMETER or vertex "
+              "attribute)");
+    EXPECT_EQ(err("vertices\n1 0 0 1e999\n"), "bad.fe:2: number '1e999' is out of range");
+    EXPECT_EQ(err("#include \"other.fe\"\n"),
+              "bad.fe:1: #include is not supported: Plateau reads one file (paste the included file in, or let Evolver "
+              "read it: plateau cluster evolve)");
+    EXPECT_EQ(err(std::string("vertices\n1 0 0 0\x01\n")),
+              "bad.fe:2: unexpected character '\\x01': this is not an Evolver datafile or dump");
+    EXPECT_EQ(err(""), "bad.fe: empty file: not an Evolver datafile or dump");
+    EXPECT_EQ(err(head + "faces\n1 1 2 3\nedges\n"), "bad.fe:7: face 1: edge 1 is not defined");
+    EXPECT_EQ(err(head + edges + "bodies\n1 1\nfaces\n1 1 2 3\n"), "bad.fe:11: body 1: face 1 is not defined");
+}
+
+// Files through the cluster factory: the right reader by extension, errors naming the file.
+TEST(EvolverFile, FactoryReadsEvolverFilesByExtension) {
+    const auto c = make_cluster(kData + "cluster5.dmp");
+    ASSERT_TRUE(c->as_mesh());
+    ASSERT_TRUE(c->as_mesh()->evolver_facts());
+    EXPECT_EQ(c->name(), "cluster5.dmp");
+    EXPECT_EQ(error_of([&] { make_cluster(kTests + "missing.fe"); }),
+              kTests + "missing.fe: cannot open Evolver file: no such file");
+    ClusterOptions b;
+    b.bodies_path = "x.csv";
+    EXPECT_NE(
+        error_of([&] { make_cluster(kData + "cluster5.dmp", b); }).find("a bodies CSV applies only to an OFF file"),
+        std::string::npos);
+    ClusterOptions e;
+    e.evolve = "g 5";
+    const std::string off = std::string(PLATEAU_DATA_DIR) + "/evolver/double_bubble_equal.off";
+    EXPECT_EQ(error_of([&] { make_cluster(off, e); }),
+              "cluster '" + off + "': evolve commands apply only to a Surface Evolver datafile or dump (.fe, .dmp)");
+    // The up axis rotates the file: z-up Evolver coordinates become y-up, volumes kept.
+    ClusterOptions z;
+    z.up = 'z';
+    const auto up = make_cluster(kTests + "cat_open.dmp", z);
+    EXPECT_NEAR(up->bounds().max.y, 0.55, 1e-12);
+    EXPECT_NEAR(up->bounds().min.y, -0.55, 1e-12);
+}
