@@ -31,6 +31,8 @@ find_package(embree 3 CONFIG REQUIRED)  # imported target is plain `embree`
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt CONFIG REQUIRED)   # the node-set designer (core/spectral/designer.cpp)
+find_package(Eigen3 CONFIG REQUIRED)  # its small dense linear algebra
 
 # --- VTK: the front end (viz/) and every chart. vtk_module_autoinit is called per target in
 #     viz/CMakeLists.txt; without it vtkRenderWindow::New() returns the abstract class.

@@ -20,6 +20,15 @@ add_custom_command(OUTPUT ${_presets_cpp}
   DEPENDS ${_preset_jsons} ${PROJECT_SOURCE_DIR}/cmake/EmbedPresets.cmake
   COMMENT "Embedding preset scenes from data/scenes")
 
+# The shipped designed node sets are compiled in from data/designed/*.json by cmake/EmbedDesigned.cmake.
+file(GLOB _designed_jsons CONFIGURE_DEPENDS ${PLATEAU_DATA_DIR}/designed/*.json)
+set(_designed_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/designed_sets.cpp)
+add_custom_command(OUTPUT ${_designed_cpp}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND ${CMAKE_COMMAND} -DDESIGNED_DIR=${PLATEAU_DATA_DIR}/designed -DOUT=${_designed_cpp} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedDesigned.cmake
+  DEPENDS ${_designed_jsons} ${PROJECT_SOURCE_DIR}/cmake/EmbedDesigned.cmake
+  COMMENT "Embedding designed node sets from data/designed")
+
 find_package(Git QUIET)
 set(PLATEAU_GIT_DESCRIBE "unknown")
 if(GIT_FOUND)
@@ -42,6 +51,9 @@ add_library(plateau_core STATIC
   spectral/path_schemes.cpp
   spectral/per_film_schemes.cpp
   spectral/adaptive.cpp
+  spectral/designed.cpp
+  spectral/designer.cpp
+  ${_designed_cpp}
   spectral/chart.cpp
   spectral/study.cpp
   io/atomic_file.cpp
@@ -78,7 +90,7 @@ target_include_directories(plateau_core PUBLIC
 target_link_libraries(plateau_core
   PUBLIC Imath::Imath nlohmann_json::nlohmann_json
   PRIVATE plateau_compile_options OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-          TBB::tbb Threads::Threads embree)
+          TBB::tbb Threads::Threads embree NLopt::nlopt Eigen3::Eigen)
 target_compile_definitions(plateau_core PUBLIC PLATEAU_DATA_DIR="${PLATEAU_DATA_DIR}")
 
 # The batched film kernel: sqrt without errno and no FP-trap semantics let g++ if-convert and

@@ -19,6 +19,7 @@ PACKAGES=(
   evolver-nox evolver-doc
   clang libfuzzer-14-dev libclang-rt-14-dev
   hyperfine povray
+  libnlopt-cxx-dev libeigen3-dev
 )
 
 missing=()

@@ -10,6 +10,7 @@ add_library(plateau_cli STATIC
   cli/mpi_session.cpp
   images/images_command.cpp
   schemes/schemes_command.cpp
+  design/design_command.cpp
   sampling/study_command.cpp
   sampling/sampling_command.cpp
   stress/stress_command.cpp

@@ -13,7 +13,7 @@ plateau_add_test_suite(test_common common/parse_test.cpp common/json_reader_test
 plateau_add_test_suite(test_optics optics/thin_film_test.cpp optics/ior_test.cpp optics/stress_test.cpp)
 plateau_add_test_suite(test_colour colour/cie_test.cpp colour/colorimetry_test.cpp colour/delta_e_test.cpp)
 plateau_add_test_suite(test_spectral spectral/scheme_test.cpp spectral/chart_test.cpp spectral/film_kernel_test.cpp
-  spectral/schemes_more_test.cpp spectral/study_test.cpp)
+  spectral/schemes_more_test.cpp spectral/study_test.cpp spectral/designed_test.cpp)
 plateau_add_test_suite(test_io io/image_io_test.cpp io/ocio_test.cpp)
 plateau_add_test_suite(test_vertex_colours render/vertex_colours_test.cpp)
 plateau_add_test_suite(test_render render/environment_test.cpp render/ray_tracer_test.cpp render/renderer_test.cpp render/animation_test.cpp)

@@ -9,6 +9,7 @@
 #include "common/parse.h"
 #include "common/random.h"
 #include "optics/thin_film.h"
+#include "spectral/designed.h"
 #include "spectral/hero.h"
 #include "spectral/scheme.h"
 #include "spectral/scheme_factory.h"
@@ -396,6 +397,7 @@ std::unique_ptr<Scheme> make_scheme(std::string_view spec, const SchemeOptions& 
             spp = parse_int(spec.substr(colon + 1), std::string(what) + " (heroN:SPP)", 1, 65536);
         return std::make_unique<HeroScheme>(o, static_cast<unsigned>(n), static_cast<unsigned>(spp));
     }
+    if (spec.starts_with("designed:")) return make_designed_scheme(spec, o, what);
     if (auto s = make_per_film_scheme(spec, o, what)) return s;
     bad(what, spec, "unknown scheme (run 'plateau schemes' for the list)");
 }
@@ -427,6 +429,8 @@ std::vector<SchemeDescription> describe_schemes() {
         {"gaussN", "N = 1..1024", "N Gauss-Legendre nodes and weights over 380-780 nm"},
         {"heroN[:SPP]", "N = 1..401 per draw, SPP = 1..65536 draws",
          "stochastic hero wavelengths (Wilkie et al. 2014) over full's nodes, seeded (--seed); unbiased for full"},
+        {"designed:NAME|FILE.json", "a shipped set (data/designed) or a file",
+         "nodes and XYZ weights optimised for thin films by 'plateau design nodes' (see docs/schemes.md)"},
         {"incoherent", "", "per film: the phase-averaged (incoherent) limit, integrated at 1 nm"},
         {"fourier", "", "per film: Belcour & Barla 2017 Airy series with Gaussian fits of the weighted CMFs"},
         {"fourier-table", "", "per film: the same series with exact tabulated transforms of the weighted CMFs"},

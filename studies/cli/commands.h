@@ -14,6 +14,7 @@ void register_render(CLI::App& root, Action& chosen);        // studies/render
 void register_schemes(CLI::App& root, Action& chosen);       // studies/schemes
 void register_study(CLI::App& root, Action& chosen);         // studies/sampling (study sampling)
 void register_stress(CLI::App& root, Action& chosen);        // studies/stress
+void register_design(CLI::App& root, Action& chosen);        // studies/design
 void register_study_images(CLI::App& root, Action& chosen);  // studies/images (study images)
 void register_view(CLI::App& root, Action& chosen);          // studies/view
 

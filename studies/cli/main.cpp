@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
     cli::register_study(app, chosen);
     cli::register_study_images(app, chosen);
     cli::register_stress(app, chosen);
+    cli::register_design(app, chosen);
     cli::register_cluster(app, chosen);
     cli::register_thickness(app, chosen);
     cli::register_view(app, chosen);
