@@ -53,6 +53,7 @@ add_library(plateau_core STATIC
   spectral/adaptive.cpp
   spectral/designed.cpp
   spectral/designer.cpp
+  spectral/design_study.cpp
   ${_designed_cpp}
   spectral/chart.cpp
   spectral/study.cpp

@@ -37,8 +37,8 @@ std::vector<double> number_array(JsonObject& o, const std::string& key, bool req
     for (size_t i = 0; i < v->size(); ++i) {
         const auto& x = (*v)[i];
         if (!x.is_number())
-            o.fail(key + "[" + std::to_string(i) + "]", "expected a number, got " + std::string(x.type_name()) + " " +
-                                                            x.dump());
+            o.fail(key + "[" + std::to_string(i) + "]",
+                   "expected a number, got " + std::string(x.type_name()) + " " + x.dump());
         const double d = x.get<double>();
         if (!std::isfinite(d)) o.fail(key + "[" + std::to_string(i) + "]", "must be finite, got " + x.dump());
         out.push_back(d);
@@ -133,7 +133,8 @@ DesignedSet parse_designed_set(const std::string& text, const std::string& filen
                                                                  format_shortest(l) + " nm)");
     }
     {
-        if (!root.has("weights")) root.fail("weights", "missing (required): {\"X\": [...], \"Y\": [...], \"Z\": [...]}");
+        if (!root.has("weights"))
+            root.fail("weights", "missing (required): {\"X\": [...], \"Y\": [...], \"Z\": [...]}");
         JsonObject w = root.get_object("weights");
         const auto X = number_array(w, "X", true), Y = number_array(w, "Y", true), Z = number_array(w, "Z", true);
         for (const auto& [key, v] : {std::pair{"X", &X}, std::pair{"Y", &Y}, std::pair{"Z", &Z}})
@@ -195,12 +196,12 @@ DesignedSet parse_designed_set(const std::string& text, const std::string& filen
     for (int c = 0; c < 3; ++c) {
         if (!(std::abs(sum[c] - white[c]) <= 1e-12 * white[c]))
             throw Error(filename + ": weights." + names[c] + ": the weights sum to " + format_g17(sum[c]) +
-                        ", not to the white " + format_g17(white[c]) + " of " + s.illuminant + " / CIE " +
-                        s.observer + " (a constant spectrum must integrate to the white)");
+                        ", not to the white " + format_g17(white[c]) + " of " + s.illuminant + " / CIE " + s.observer +
+                        " (a constant spectrum must integrate to the white)");
         for (size_t k = 0; k < s.weights.size(); ++k)
             if (!(std::abs(s.weights[k][c]) <= kWeightLimit * white[c]))
-                throw Error(filename + ": weights." + names[c] + "[" + std::to_string(k) + "]: " +
-                            format_shortest(s.weights[k][c]) + " exceeds the bound " +
+                throw Error(filename + ": weights." + names[c] + "[" + std::to_string(k) +
+                            "]: " + format_shortest(s.weights[k][c]) + " exceeds the bound " +
                             format_shortest(kWeightLimit) + " x white");
     }
     return s;

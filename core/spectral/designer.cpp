@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <limits>
 #include <numbers>
+#include <tuple>
 
 #include "colour/delta_e.h"
 #include "common/error.h"
@@ -176,19 +177,43 @@ void node_values(const Data& D, std::span<const double> lambda, bool derivative,
     out.R.resize(J * N);
     if (derivative) out.dR.resize(J * N);
     if (derivative && !D.ior.dispersive()) {
-        // Constant index: R and dR/dλ in closed form, one sin/cos per node. With x = π u/λ,
-        // s² = sin² x: R = B s²/(A + B s²), dR/dλ = A B/(A + B s²)² · sin 2x · (−π u/λ²).
+        // Constant index: R and dR/dλ in closed form. With t = u/λ and x = π t, s² = sin² x:
+        // R = B s²/(A + B s²), dR/dλ = A B/(A + B s²)² · sin 2x · (−x/λ). sin πf and cos πf for
+        // f = t − rint(t) ∈ [−1/2, 1/2] by Taylor polynomials (|error| < 5e-14 at |πf| ≤ π/2),
+        // so the loop vectorises; s² = sin² πf and sin 2x = 2 sin πf cos πf need no sign.
+        std::vector<double> inv(N);
+        for (size_t k = 0; k < N; ++k) inv[k] = 1.0 / lambda[k];
         tbb::parallel_for(size_t(0), J, [&](size_t j) {
             const Sample& s = D.samples[j];
             double* R = out.R.data() + j * N;
             double* dR = out.dR.data() + j * N;
+            const double As = s.As, Bs = s.Bs, Ap = s.Ap, Bp = s.Bp, u = s.u;
             for (size_t k = 0; k < N; ++k) {
-                const double x = std::numbers::pi * s.u / lambda[k];
-                const double sn = std::sin(x), cs = std::cos(x), s2 = sn * sn;
-                const double ds = 2 * sn * cs * (-x / lambda[k]);
-                const double qs = s.As + s.Bs * s2, qp = s.Ap + s.Bp * s2;
-                R[k] = 0.5 * (s.Bs * s2 / qs + s.Bp * s2 / qp);
-                dR[k] = 0.5 * (s.As * s.Bs / (qs * qs) + s.Ap * s.Bp / (qp * qp)) * ds;
+                const double t = u * inv[k];
+                const double f = t - std::rint(t);
+                const double y = std::numbers::pi * f, y2 = y * y;
+                const double sn =
+                    y *
+                    (1 + y2 * (-1.0 / 6 +
+                               y2 * (1.0 / 120 +
+                                     y2 * (-1.0 / 5040 + y2 * (1.0 / 362880 +
+                                                               y2 * (-1.0 / 39916800 +
+                                                                     y2 * (1.0 / 6227020800.0 +
+                                                                           y2 * (-1.0 / 1307674368000.0 +
+                                                                                 y2 * (1.0 / 355687428096000.0)))))))));
+                const double cs =
+                    1 +
+                    y2 * (-0.5 + y2 * (1.0 / 24 +
+                                       y2 * (-1.0 / 720 +
+                                             y2 * (1.0 / 40320 + y2 * (-1.0 / 3628800 +
+                                                                       y2 * (1.0 / 479001600.0 +
+                                                                             y2 * (-1.0 / 87178291200.0 +
+                                                                                   y2 * (1.0 / 20922789888000.0))))))));
+                const double s2 = sn * sn;
+                const double ds = 2 * sn * cs * (-std::numbers::pi * t * inv[k]);
+                const double is = 1 / (As + Bs * s2), ip = 1 / (Ap + Bp * s2);
+                R[k] = 0.5 * (Bs * s2 * is + Bp * s2 * ip);
+                dR[k] = 0.5 * (As * Bs * is * is + Ap * Bp * ip * ip) * ds;
             }
         });
         return;
@@ -372,20 +397,22 @@ struct Problem {
     WeightMap wmap;
     double p = 2;
     bool fix_nodes = false;
-    std::vector<double> fixed_lambda;        ///< the nodes when fix_nodes
-    std::vector<unsigned char> active;       ///< samples in the objective (percentile trimming)
-    double bound[3];                         ///< weight bounds per channel
+    std::vector<double> fixed_lambda;   ///< the nodes when fix_nodes
+    std::vector<unsigned char> active;  ///< samples in the objective (percentile trimming)
+    double bound[3];                    ///< weight bounds per channel
     long evaluations = 0;
     // scratch
     NodeValues V;
-    std::vector<double> lambda, uR, uT;
+    std::vector<double> lambda, uR, uT, aR, aT;
     std::vector<XYZ> w, r;
     // best seen (NLopt may end on a worse point after a failed line search)
     double best_f = std::numeric_limits<double>::infinity();
     std::vector<double> best_x;
 
     Problem(const Data& d, const DesignSpec& s)
-        : data(&d), spec(&s), nodes(static_cast<size_t>(s.nodes), s.min_spacing_nm),
+        : data(&d),
+          spec(&s),
+          nodes(static_cast<size_t>(s.nodes), s.min_spacing_nm),
           wmap(static_cast<size_t>(s.nodes), d.white) {
         active.assign(d.samples.size(), 1);
         for (int c = 0; c < 3; ++c) bound[c] = s.weight_bound * d.white[c];
@@ -428,8 +455,23 @@ struct Problem {
         umax = std::max(umax, 1e-300);
         double S = 0;
         const double h = 0.5 * p;
-        for (size_t j = 0; j < J; ++j)
-            if (active[j]) S += std::pow(uR[j] / umax, h) + std::pow(uT[j] / umax, h);
+        // (u/umax)^(p/2) for every term, by repeated squaring when p/2 is a power of two.
+        const auto power = [h](double q) {
+            double e = h;
+            if (e >= 1 && std::ldexp(1.0, std::ilogb(e)) == e) {
+                double v = q;
+                for (; e > 1; e *= 0.5) v *= v;
+                return v;
+            }
+            return std::pow(q, h);
+        };
+        aR.resize(J);
+        aT.resize(J);
+        for (size_t j = 0; j < J; ++j) {
+            aR[j] = power(uR[j] / umax);
+            aT[j] = power(uT[j] / umax);
+            if (active[j]) S += aR[j] + aT[j];
+        }
         double f = 0.5 * std::log(umax) + std::log(S / static_cast<double>(count)) / p;
         // Weight bounds.
         const double mu = 10;
@@ -449,7 +491,10 @@ struct Problem {
                 for (size_t j = b * kBlock; j < std::min(J, (b + 1) * kBlock); ++j) {
                     if (!active[j]) continue;
                     const Sample& s = data->samples[j];
-                    const double cR = std::pow(uR[j] / umax, h - 1), cT = std::pow(uT[j] / umax, h - 1);
+                    // (u/umax)^(h−1) = (u/umax)^h / (u/umax); 1 at h = 1, 0 at u = 0 otherwise.
+                    const double xR = uR[j] / umax, xT = uT[j] / umax;
+                    const double cR = h == 1 ? 1 : xR > 0 ? aR[j] / xR : 0;
+                    const double cT = h == 1 ? 1 : xT > 0 ? aT[j] / xT : 0;
                     const XYZ gr = (mul(s.MR, r[j]) * cR + mul(s.MT, r[j]) * cT) / (umax * S);
                     const double* R = V.R.data() + j * n;
                     for (size_t k = 0; k < n; ++k) {
@@ -495,7 +540,8 @@ double nlopt_value(unsigned n, const double* x, double* grad, void* data) {
 
 /// Equality-constrained weighted least squares for fixed nodes (the p = 2 start): minimises
 /// Σ_j r_jᵀ (M_R + M_T) r_j with Σ_k w_k = white, through the KKT system.
-std::vector<XYZ> least_squares_weights(const Data& D, std::span<const double> lambda, const std::vector<unsigned char>& active) {
+std::vector<XYZ> least_squares_weights(const Data& D, std::span<const double> lambda,
+                                       const std::vector<unsigned char>& active) {
     const size_t N = lambda.size(), J = D.samples.size(), n3 = 3 * N;
     NodeValues V;
     node_values(D, lambda, false, V);
@@ -593,7 +639,9 @@ struct Polish {
     const DesignSpec* spec = nullptr;
     size_t N = 0;
     const WeightMap* wmap = nullptr;
-    Data sub;                    ///< the active samples
+    Data sub;  ///< the samples with an active constraint
+    /// The active constraints: (index into sub, transmitted colour?).
+    std::vector<std::pair<size_t, bool>> entries;
     long evaluations = 0;
     NodeValues V;
     std::vector<XYZ> w;
@@ -626,7 +674,7 @@ double polish_objective(unsigned n, const double* x, double* grad, void*) {
     return x[n - 1];
 }
 
-/// Constraints ΔE00_j(x) − t ≤ 0 for the active samples (reflected and transmitted: 2 per sample).
+/// Constraints ΔE00(x) − t ≤ 0 for the active (sample, colour) entries.
 void polish_constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
     auto& P = *static_cast<Polish*>(data);
     ++P.evaluations;
@@ -637,33 +685,29 @@ void polish_constraints(unsigned m, double* result, unsigned n, const double* x,
     XYZ wsum(0, 0, 0);
     for (const auto& v : P.w) wsum += v;
     if (grad) std::fill(grad, grad + size_t(m) * n, 0.0);
-    tbb::parallel_for(size_t(0), A, [&](size_t a) {
+    std::vector<XYZ> pR(A);
+    for (size_t a = 0; a < A; ++a) pR[a] = predict(P.V.R.data() + a * N, P.w);
+    tbb::parallel_for(size_t(0), P.entries.size(), [&](size_t i) {
+        const auto [a, transmitted] = P.entries[i];
         const Sample& s = P.sub.samples[a];
         const double* R = P.V.R.data() + a * N;
-        const XYZ pR = predict(R, P.w), pT = wsum - pR;
-        XYZ gR, gT;
-        const double eR = de_and_gradient(s.lab_R, pR, P.sub.white, gR);
-        const double eT = de_and_gradient(s.lab_T, pT, P.sub.white, gT);
-        result[2 * a] = eR - t;
-        result[2 * a + 1] = eT - t;
+        XYZ g;
+        // pR = Σ w_k R_k, pT = Σ w_k (1 − R_k).
+        const double e = transmitted ? de_and_gradient(s.lab_T, wsum - pR[a], P.sub.white, g)
+                                     : de_and_gradient(s.lab_R, pR[a], P.sub.white, g);
+        result[i] = e - t;
         if (!grad) return;
-        double* gr = grad + 2 * a * n;
-        double* gt = gr + n;
+        double* gr = grad + i * n;
         const double* dR = P.V.dR.data() + a * N;
-        thread_local std::vector<XYZ> gwR, gwT;
-        gwR.resize(N);
-        gwT.resize(N);
+        thread_local std::vector<XYZ> gw;
+        gw.resize(N);
+        const double sign = transmitted ? -1 : 1;
         for (size_t k = 0; k < N; ++k) {
-            // pR = Σ w_k R_k, pT = Σ w_k (1 − R_k).
-            gr[k] = gR.dot(P.w[k]) * dR[k];
-            gt[k] = -gT.dot(P.w[k]) * dR[k];
-            gwR[k] = gR * R[k];
-            gwT[k] = gT * (1 - R[k]);
+            gr[k] = sign * g.dot(P.w[k]) * dR[k];
+            gw[k] = g * (transmitted ? 1 - R[k] : R[k]);
         }
-        P.wmap->chain(gwR, gr + N);
-        P.wmap->chain(gwT, gt + N);
+        P.wmap->chain(gw, gr + N);
         gr[n - 1] = -1;
-        gt[n - 1] = -1;
     });
 }
 
@@ -672,8 +716,11 @@ struct LinearData {
     double spacing;
     const WeightMap* wmap;
     double bound[3];
+    /// The weight bounds that the trust region can reach: (node, channel, sign).
+    std::vector<std::tuple<size_t, int, int>> bounds;
 };
-/// Node spacing λ_k − λ_{k+1} + spacing ≤ 0 and weight bounds ±w_k,c − B_c ≤ 0 (linear in v).
+/// Node spacing λ_k − λ_{k+1} + spacing ≤ 0 and the listed weight bounds ±w_k,c − B_c ≤ 0
+/// (linear in v).
 void linear_constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
     const auto& L = *static_cast<const LinearData*>(data);
     const size_t N = L.N;
@@ -689,15 +736,13 @@ void linear_constraints(unsigned m, double* result, unsigned n, const double* x,
     std::vector<XYZ> w;
     L.wmap->weights(x + N, w);
     const double inv_n = 1.0 / static_cast<double>(N);
-    for (size_t k = 0; k < N; ++k)
-        for (int c = 0; c < 3; ++c)
-            for (int sign : {1, -1}) {
-                result[i] = sign * w[k][c] - L.bound[c];
-                if (grad)  // ∂w_k,c/∂v_l,c = a_c (δ_kl − 1/N)
-                    for (size_t l = 0; l < N; ++l)
-                        grad[i * n + N + 3 * l + size_t(c)] = sign * L.wmap->a[c] * ((k == l ? 1.0 : 0.0) - inv_n);
-                ++i;
-            }
+    for (const auto& [k, c, sign] : L.bounds) {
+        result[i] = sign * w[k][c] - L.bound[c];
+        if (grad)  // ∂w_k,c/∂v_l,c = a_c (δ_kl − 1/N)
+            for (size_t l = 0; l < N; ++l)
+                grad[i * n + N + 3 * l + size_t(c)] = sign * L.wmap->a[c] * ((k == l ? 1.0 : 0.0) - inv_n);
+        ++i;
+    }
 }
 
 /// Minimax polish of nodes and weights (in place) by exchange rounds: CCSA on the epigraph form
@@ -725,22 +770,24 @@ double polish(const Data& D, const DesignSpec& spec, std::vector<double>& lambda
     P.wmap = &wmap;
     P.sub.white = D.white;
     P.sub.ior = D.ior;
-    LinearData lin{N, spec.min_spacing_nm, &wmap, {}};
+    LinearData lin{N, spec.min_spacing_nm, &wmap, {}, {}};
     for (int c = 0; c < 3; ++c) lin.bound[c] = spec.weight_bound * D.white[c];
     const bool debug = std::getenv("PLATEAU_DEBUG_POLISH") != nullptr;
     constexpr size_t kMaxActive = 1500;
-    std::vector<unsigned char> in(J, 0);
+    std::vector<unsigned char> inR(J, 0), inT(J, 0);  // active constraints: reflected, transmitted
     const auto add = [&](double level) {
         size_t added = 0, count = 0;
-        for (size_t j = 0; j < J; ++j) count += in[j];
-        std::vector<std::pair<double, size_t>> order;
-        for (size_t j = 0; j < J; ++j)
-            if (!in[j] && std::max(eR[j], eT[j]) >= level) order.push_back({std::max(eR[j], eT[j]), j});
+        for (size_t j = 0; j < J; ++j) count += inR[j] + inT[j];
+        std::vector<std::pair<double, size_t>> order;  // index 2j: reflected, 2j + 1: transmitted
+        for (size_t j = 0; j < J; ++j) {
+            if (!inR[j] && eR[j] >= level) order.push_back({eR[j], 2 * j});
+            if (!inT[j] && eT[j] >= level) order.push_back({eT[j], 2 * j + 1});
+        }
         std::sort(order.begin(), order.end(),
                   [](auto a, auto b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
-        for (const auto& [e, j] : order) {
+        for (const auto& [e, i] : order) {
             if (count + added >= kMaxActive) break;
-            in[j] = 1;
+            (i % 2 ? inT : inR)[i / 2] = 1;
             ++added;
         }
         return added;
@@ -748,9 +795,19 @@ double polish(const Data& D, const DesignSpec& spec, std::vector<double>& lambda
     add(0.5 * best);
     for (int round = 0; round < spec.polish_rounds; ++round) {
         P.sub.samples.clear();
-        for (size_t j = 0; j < J; ++j)
-            if (in[j]) P.sub.samples.push_back(D.samples[j]);
-        const size_t A = P.sub.samples.size();
+        P.entries.clear();
+        for (size_t j = 0; j < J; ++j) {
+            if (!inR[j] && !inT[j]) continue;
+            if (inR[j]) P.entries.push_back({P.sub.samples.size(), false});
+            if (inT[j]) P.entries.push_back({P.sub.samples.size(), true});
+            P.sub.samples.push_back(D.samples[j]);
+        }
+        const size_t A = P.entries.size();
+        lin.bounds.clear();
+        for (size_t k = 0; k < N; ++k)
+            for (int c = 0; c < 3; ++c)
+                for (int sign : {1, -1})  // reachable inside the trust region: |Δw| ≤ 0.5 a_c
+                    if (sign * w[k][c] + 0.5 * wmap.a[c] > lin.bound[c]) lin.bounds.push_back({k, c, sign});
         std::vector<double> x(n), lo(n), hi(n);
         for (size_t k = 0; k < N; ++k) {
             x[k] = lambda[k];
@@ -769,13 +826,13 @@ double polish(const Data& D, const DesignSpec& spec, std::vector<double>& lambda
         nlopt_set_lower_bounds(opt, lo.data());
         nlopt_set_upper_bounds(opt, hi.data());
         nlopt_set_min_objective(opt, polish_objective, nullptr);
-        const std::vector<double> tol_e(2 * A, 1e-9);
-        nlopt_add_inequality_mconstraint(opt, static_cast<unsigned>(2 * A), polish_constraints, &P, tol_e.data());
-        const size_t nlin = (N - 1) + 6 * N;
+        const std::vector<double> tol_e(A, 1e-9);
+        nlopt_add_inequality_mconstraint(opt, static_cast<unsigned>(A), polish_constraints, &P, tol_e.data());
+        const size_t nlin = (N - 1) + lin.bounds.size();
         const std::vector<double> tol_l(nlin, 1e-12);
         nlopt_add_inequality_mconstraint(opt, static_cast<unsigned>(nlin), linear_constraints, &lin, tol_l.data());
         // The CCSA dual is small; its default iteration limit (1e5) costs far more than it gains.
-        nlopt_set_param(opt, "dual_maxeval", 400);
+        nlopt_set_param(opt, "dual_maxeval", 200);
         nlopt_set_param(opt, "dual_ftol_rel", 1e-12);
         nlopt_set_maxeval(opt, 40);
         nlopt_set_ftol_rel(opt, 1e-6);
@@ -867,9 +924,11 @@ void validate(const DesignSpec& s) {
         throw Error("--percentile: '" + format_shortest(s.percentile) + "': must be in [50, 100]");
     if (!(s.target_dE00 >= 0 && s.target_dE00 <= 100))
         throw Error("--target: '" + format_shortest(s.target_dE00) + "': must be in [0, 100] dE00");
-    if (s.starts < 1 || s.starts > 1000) throw Error("--starts: '" + std::to_string(s.starts) + "': must be in [1, 1000]");
+    if (s.starts < 1 || s.starts > 1000)
+        throw Error("--starts: '" + std::to_string(s.starts) + "': must be in [1, 1000]");
     if (!(s.thickness_step_nm >= 0 && s.thickness_step_nm <= 100))
-        throw Error("--thickness-step: '" + format_shortest(s.thickness_step_nm) + "': must be in (0, 100] nm (0 = automatic)");
+        throw Error("--thickness-step: '" + format_shortest(s.thickness_step_nm) +
+                    "': must be in (0, 100] nm (0 = automatic)");
     if (!(s.angle_step_deg > 0 && s.angle_step_deg <= 90))
         throw Error("--angle-step: '" + format_shortest(s.angle_step_deg) + "': must be in (0, 90] degrees");
     const double cells = (s.thickness_max_nm - s.thickness_min_nm) / design_thickness_step(s) *
@@ -899,34 +958,66 @@ bool make_white_exact(std::vector<XYZ>& w, const XYZ& white) {
     return true;
 }
 
-DesignStats evaluate_design(std::span<const double> lambda, std::span<const XYZ> w, const DesignSpec& spec,
-                            bool held_out) {
-    const Data D = make_data(spec, held_out);
+struct DesignGrid::Impl {
+    Data data;
+    double percentile = 100;
+};
+
+DesignGrid::DesignGrid(const DesignSpec& spec, bool held_out) : m(std::make_unique<Impl>()) {
+    m->data = make_data(spec, held_out);
+    m->percentile = spec.percentile;
+}
+DesignGrid::~DesignGrid() = default;
+DesignGrid::DesignGrid(DesignGrid&&) noexcept = default;
+size_t DesignGrid::size() const { return m->data.samples.size(); }
+
+DesignStats DesignGrid::evaluate(std::span<const double> lambda, std::span<const XYZ> w) const {
     NodeValues V;
-    node_values(D, lambda, false, V);
+    node_values(m->data, lambda, false, V);
     std::vector<double> eR, eT;
-    true_errors(D, V, w, eR, eT);
-    return stats_of(D, eR, eT, spec.percentile);
+    true_errors(m->data, V, w, eR, eT);
+    return stats_of(m->data, eR, eT, m->percentile);
 }
 
-DesignStats evaluate_scheme_on_design(const std::string& scheme_spec, const DesignSpec& spec, bool held_out) {
-    const Data D = make_data(spec, held_out);
-    SchemeOptions o = spec.options;
-    o.incoherent_above_nm = -1;
-    const auto scheme = make_scheme(scheme_spec, o);
+DesignStats DesignGrid::evaluate(const Scheme& scheme) const {
+    const Data& D = m->data;
     std::vector<double> eR(D.samples.size()), eT(D.samples.size());
     tbb::parallel_for(size_t(0), D.samples.size(), [&](size_t j) {
         const Sample& s = D.samples[j];
-        const FilmColour f = scheme->film(s.d, s.ci);
+        const FilmColour f = scheme.film(s.d, s.ci);
         eR[j] = colour::delta_E_CIE2000(s.lab_R, colour::XYZ_to_Lab(f.R, D.white));
         eT[j] = colour::delta_E_CIE2000(s.lab_T, colour::XYZ_to_Lab(f.T, D.white));
     });
-    return stats_of(D, eR, eT, spec.percentile);
+    return stats_of(D, eR, eT, m->percentile);
+}
+
+std::vector<DesignGrid::PointError> DesignGrid::point_errors(const Scheme& scheme) const {
+    const Data& D = m->data;
+    std::vector<PointError> out(D.samples.size());
+    tbb::parallel_for(size_t(0), D.samples.size(), [&](size_t j) {
+        const Sample& s = D.samples[j];
+        const FilmColour f = scheme.film(s.d, s.ci);
+        out[j] = {s.d, s.angle, colour::delta_E_CIE2000(s.lab_R, colour::XYZ_to_Lab(f.R, D.white)),
+                  colour::delta_E_CIE2000(s.lab_T, colour::XYZ_to_Lab(f.T, D.white))};
+    });
+    return out;
+}
+
+DesignStats evaluate_design(std::span<const double> lambda, std::span<const XYZ> w, const DesignSpec& spec,
+                            bool held_out) {
+    return DesignGrid(spec, held_out).evaluate(lambda, w);
+}
+
+DesignStats evaluate_scheme_on_design(const std::string& scheme_spec, const DesignSpec& spec, bool held_out) {
+    SchemeOptions o = spec.options;
+    o.incoherent_above_nm = -1;
+    const auto scheme = make_scheme(scheme_spec, o);
+    return DesignGrid(spec, held_out).evaluate(*scheme);
 }
 
 std::string designer_method() {
-    return "NLopt: variable-projection least-squares start, L-BFGS p-norm continuation (p = 2..256) of the "
-           "linearised dE00, SLSQP epigraph minimax polish on the true CIEDE2000";
+    return "NLopt: equality-constrained least-squares start (variable projection), L-BFGS p-norm continuation "
+           "(p = 2..256) of the linearised dE00, CCSA epigraph minimax polish on the true CIEDE2000, seeded basin hops";
 }
 
 std::vector<XYZ> fit_weights(std::span<const double> lambda, const DesignSpec& spec_in) {
@@ -1008,9 +1099,10 @@ DesignResult design_nodes(const DesignSpec& spec, const DesignProgress& progress
         true_errors(D, V, w, eR, eT);
         const DesignStats stats = stats_of(D, eR, eT, spec.percentile);
         char line[512];
-        std::snprintf(line, sizeof line, "%s p-norm%s | true %.4g, polished %.4g -> %s %.4g dE00 (max R %.4g)  [%.1f s]",
-                      head, stages.c_str(), before, after, spec.percentile >= 100 ? "max" : "percentile",
-                      stats.objective, stats.max_R, elapsed());
+        std::snprintf(line, sizeof line,
+                      "%s p-norm%s | true %.4g, polished %.4g -> %s %.4g dE00 (max R %.4g)  [%.1f s]", head,
+                      stages.c_str(), before, after, spec.percentile >= 100 ? "max" : "percentile", stats.objective,
+                      stats.max_R, elapsed());
         best.log.push_back(line);
         if (progress) progress(line);
         if (stats.objective < best.design_grid.objective) {

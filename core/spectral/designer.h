@@ -23,11 +23,15 @@
 //      p-norm of the linearised ΔE00 over the samples for p = 2, 4, …, 256 (L-BFGS, analytic
 //      gradients; nodes through a softmax-of-gaps map that keeps them ordered, apart and inside
 //      the range; weights through the projection onto Σw = white).
-//   3. Polish: the epigraph form min t s.t. ΔE00_j ≤ t on the active samples, with the true
-//      CIEDE2000, the spacing and the white as constraints (SLSQP), exchanging the active set
-//      a few times; accepted only when it lowers the largest true ΔE00 on the design grid.
-//   4. The best start by the true ΔE00 statistic on the design grid wins. The held-out grid
-//      (thicknesses offset by half a step, angles between the design angles) is only reported.
+//   3. Polish: the epigraph form min t s.t. ΔE00_j ≤ t on an active set of samples, with the
+//      true CIEDE2000, the spacing and the weight bounds as constraints and the white kept by the
+//      weight projection (CCSA, Svanberg 2002, inside a trust region), the active set growing by
+//      the samples each round's solution violates (an exchange method); a round is kept only
+//      when it lowers the largest true ΔE00 on the whole design grid.
+//   4. Starts 1-3 are the wavenumber, uniform and Gauss nodes; later starts hop from the best
+//      solution so far (its node gaps perturbed by seeded noise, the continuation resumed at
+//      p = 8). The best start by the true ΔE00 statistic on the design grid wins. The held-out
+//      grid (thicknesses offset by half a step, angles between the design angles) is only reported.
 //
 // Deterministic: for a given specification and seed the result is bit-identical for any
 // number of threads (per-block sums in a fixed order).
@@ -35,6 +39,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -61,7 +66,7 @@ struct DesignSpec {
     /// Stop trying further starts once the statistic is at most this (0 = try every start).
     double target_dE00 = 0;
     std::uint64_t seed = 1;
-    /// Starts of the multistart (the first three are the wavenumber, Gauss and uniform nodes).
+    /// Starts of the multistart (the first three are the wavenumber, uniform and Gauss nodes).
     int starts = 6;
     /// Largest p of the continuation and iterations per stage.
     int max_p = 256;
@@ -111,6 +116,28 @@ std::vector<colour::XYZ> fit_weights(std::span<const double> nodes_nm, const Des
 /// plus the two ends).
 DesignStats evaluate_design(std::span<const double> nodes_nm, std::span<const colour::XYZ> weights,
                             const DesignSpec& spec, bool held_out);
+
+/// The reference colours of a design or held-out grid, computed once, for evaluating many node
+/// sets or schemes on it.
+class DesignGrid {
+public:
+    DesignGrid(const DesignSpec& spec, bool held_out);
+    ~DesignGrid();
+    DesignGrid(DesignGrid&&) noexcept;
+    size_t size() const;
+    DesignStats evaluate(std::span<const double> nodes_nm, std::span<const colour::XYZ> weights) const;
+    /// Any scheme, through its film() (built with the specification's options).
+    DesignStats evaluate(const Scheme& scheme) const;
+    /// Per-point errors of a scheme: thickness, angle, ΔE00 reflected and transmitted.
+    struct PointError {
+        double thickness_nm, angle_deg, dE00_R, dE00_T;
+    };
+    std::vector<PointError> point_errors(const Scheme& scheme) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m;
+};
 
 /// ΔE00 statistics of any scheme (make_scheme spec) on the design or held-out grid, under the
 /// specification's illuminant, observer and index.

@@ -15,7 +15,9 @@
 #include "common/error.h"
 #include "common/parse.h"
 #include "common/version.h"
+#include "figure.h"
 #include "io/atomic_file.h"
+#include "spectral/design_study.h"
 #include "spectral/designed.h"
 #include "spectral/designer.h"
 
@@ -40,8 +42,8 @@ std::pair<double, double> parse_min_max(const std::string& text, const std::stri
     if (parts.size() != 2) throw Error(what + ": '" + text + "': expected MIN:MAX in " + unit);
     const double a = parse_double(parts[0], what), b = parse_double(parts[1], what);
     if (!(a >= lo && b > a && b <= hi))
-        throw Error(what + ": '" + text + "': expected " + format_shortest(lo) + " <= MIN < MAX <= " +
-                    format_shortest(hi) + " " + unit);
+        throw Error(what + ": '" + text + "': expected " + format_shortest(lo) +
+                    " <= MIN < MAX <= " + format_shortest(hi) + " " + unit);
     return {a, b};
 }
 
@@ -131,10 +133,11 @@ int run_design_nodes(const DesignOptionText& o) {
     set.held_out = to_stats(r.held_out);
     set.description = !o.description.empty()
                           ? o.description
-                          : std::to_string(spec.nodes) + " nodes for films of " + format_shortest(spec.thickness_min_nm) +
-                                "-" + format_shortest(spec.thickness_max_nm) + " nm at " +
-                                format_shortest(spec.angle_min_deg) + "-" + format_shortest(spec.angle_max_deg) +
-                                " deg, " + set.illuminant + ", CIE " + set.observer + ", n = " + set.ior;
+                          : std::to_string(spec.nodes) + " nodes for films of " +
+                                format_shortest(spec.thickness_min_nm) + "-" + format_shortest(spec.thickness_max_nm) +
+                                " nm at " + format_shortest(spec.angle_min_deg) + "-" +
+                                format_shortest(spec.angle_max_deg) + " deg, " + set.illuminant + ", CIE " +
+                                set.observer + ", n = " + set.ior;
     set.command = o.command_line;
     set.plateau_version = PLATEAU_VERSION_STRING;
     // What a reader gets back is what was written (and it passes the file's own checks).
@@ -145,7 +148,8 @@ int run_design_nodes(const DesignOptionText& o) {
     std::printf("design: best start %s, %ld evaluations, %.1f s\n", r.start.c_str(), r.evaluations, r.seconds);
     std::printf("  nodes (nm) and weights X, Y, Z:\n");
     for (size_t k = 0; k < r.nodes_nm.size(); ++k)
-        std::printf("    %10.4f  %12.6g %12.6g %12.6g\n", r.nodes_nm[k], r.weights[k].x, r.weights[k].y, r.weights[k].z);
+        std::printf("    %10.4f  %12.6g %12.6g %12.6g\n", r.nodes_nm[k], r.weights[k].x, r.weights[k].y,
+                    r.weights[k].z);
     print_stats("dE00 on the design grid:", r.design_grid);
     print_stats("dE00 on the held-out grid:", r.held_out);
     // The fixed families at the same N on the held-out grid, for comparison.
@@ -170,7 +174,6 @@ int run_design_nodes(const DesignOptionText& o) {
 }
 
 void add_design_options(CLI::App* sub, DesignOptionText& o) {
-    sub->add_option("--thickness", o.thickness, "design range of film thickness MIN:MAX (nm)")->capture_default_str();
     sub->add_option("--angles", o.angles, "design range of incidence MIN:MAX (degrees, <= 89)")->capture_default_str();
     sub->add_option("--illuminant", o.illuminant, "light source: D65, A, E or blackbody:K")->capture_default_str();
     sub->add_option("--observer", o.observer, "colour-matching functions: 1931 (2 deg) or 1964 (10 deg)")
@@ -191,6 +194,143 @@ void add_design_options(CLI::App* sub, DesignOptionText& o) {
     sub->add_flag("--no-polish", o.no_polish, "skip the minimax polish (p-norm continuation only)");
 }
 
+struct CurveOptionText {
+    DesignOptionText design;
+    std::string targets = "0.5,1,2", ranges = "500,1000,2000,5000,10000", families = "uniform,wavenumber,gauss";
+    std::string max_fixed = "512", max_designed = "160";
+    std::string json, csv, md, png, size = "1400x1500";
+};
+
+void write_curve_png(const spectral::CurveResult& r, const std::string& path, int width, int height) {
+    viz::Figure fig;
+    fig.width = width;
+    fig.height = height;
+    const auto& b = r.config.base;
+    fig.title = "Minimal N for a dE00 target over films 0-D (" + b.options.illuminant.name() + ", " +
+                colour::to_string(b.options.observer) + ", n = " + b.options.ior.to_string() + ", " +
+                format_shortest(b.angle_min_deg) + "-" + format_shortest(b.angle_max_deg) + " deg, held-out grid)";
+    std::vector<double> targets = r.config.targets;
+    std::sort(targets.begin(), targets.end());
+    std::vector<std::string> methods = {"designed"};
+    for (const auto& f : r.config.families) methods.push_back(f);
+    double dmin = 1e300, dmax = 0;
+    for (double d : r.config.ranges_nm) {
+        dmin = std::min(dmin, d / 1000);
+        dmax = std::max(dmax, d / 1000);
+    }
+    for (double t : targets) {
+        viz::XYPanel p;
+        p.title = "max dE00 <= " + format_shortest(t);
+        p.x_label = "design range: film thickness 0-D (D in um, log)";
+        p.y_label = "smallest N (log)";
+        p.log_x = true;
+        p.log_y = true;
+        p.x_range = std::pair{dmin / 1.3, dmax * 1.3};
+        p.y_range = std::pair{2.0, 600.0};
+        p.legend_corner = viz::XYPanel::Corner::BottomRight;
+        for (size_t m = 0; m < methods.size(); ++m) {
+            viz::Series line;
+            line.label = methods[m] + (methods[m] == "designed" ? "" : "N");
+            line.colour = viz::palette_colour(m);
+            line.width = methods[m] == "designed" ? 3.5f : 2.0f;
+            viz::Series pts = line;
+            pts.style = viz::Series::Style::Points;
+            pts.width = 9.0f;
+            pts.label = "";
+            for (const auto& q : r.points)
+                if (q.target == t && q.method == methods[m] && q.nodes > 0) {
+                    line.x.push_back(q.range_nm / 1000);
+                    line.y.push_back(q.nodes);
+                }
+            pts.x = line.x;
+            pts.y = line.y;
+            p.series.push_back(std::move(line));
+            if (!pts.x.empty()) p.series.push_back(std::move(pts));
+        }
+        p.notes.push_back("a missing point: no N up to the limit reaches the target");
+        fig.panels.push_back(std::move(p));
+    }
+    viz::save_figure_png(fig, path);
+}
+
+int run_design_curve(const CurveOptionText& o) {
+    spectral::CurveConfig c;
+    DesignOptionText d = o.design;
+    d.nodes = "8";
+    c.base = parse_spec(d);
+    c.targets.clear();
+    for (double t : parse_double_list(o.targets, "--targets")) {
+        if (!(t > 0 && t <= 100)) throw Error("--targets: '" + o.targets + "': each target must be in (0, 100] dE00");
+        c.targets.push_back(t);
+    }
+    c.ranges_nm.clear();
+    for (double r : parse_double_list(o.ranges, "--ranges")) {
+        if (!(r > 0 && r <= 1e5)) throw Error("--ranges: '" + o.ranges + "': each D must be in (0, 100000] nm");
+        c.ranges_nm.push_back(r);
+    }
+    c.families = split_list(o.families, "--families");
+    for (const auto& f : c.families)
+        if (f != "uniform" && f != "wavenumber" && f != "gauss")
+            throw Error("--families: '" + f + "': expected uniform, wavenumber or gauss");
+    c.max_fixed_nodes = static_cast<int>(parse_int(o.max_fixed, "--max-fixed", 3, 4001));
+    c.max_designed_nodes = static_cast<int>(parse_int(o.max_designed, "--max-designed", 3, 256));
+    const auto [width, height] = parse_size(o.size, "--size", {400, 400}, {8000, 8000});
+    for (auto [path, what] :
+         {std::pair{o.csv, "--csv"}, std::pair{o.png, "--png"}, std::pair{o.json, "--json"}, std::pair{o.md, "--md"}})
+        if (!path.empty()) check_output_path(path, what);
+    const long threads = parse_int(d.threads, "--threads", 0, 4096);
+    std::unique_ptr<tbb::global_control> limit;
+    if (threads > 0)
+        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                      static_cast<size_t>(threads));
+    const auto progress = [](const std::string& line) {
+        std::printf("%s\n", line.c_str());
+        std::fflush(stdout);
+    };
+    const auto r = spectral::run_design_curve(c, progress);
+    std::printf("minimal N (held-out max dE00 at that N), %.0f s:\n%s", r.seconds, spectral::curve_markdown(r).c_str());
+    if (!o.json.empty()) io::write_text_file(o.json, spectral::curve_json(r));
+    if (!o.csv.empty()) io::write_text_file(o.csv, spectral::curve_csv(r));
+    if (!o.md.empty()) io::write_text_file(o.md, spectral::curve_markdown(r));
+    if (!o.png.empty()) write_curve_png(r, o.png, width, height);
+    for (const auto& [path, what] :
+         {std::pair{o.json, "JSON"}, std::pair{o.csv, "CSV"}, std::pair{o.md, "Markdown"}, std::pair{o.png, "PNG"}})
+        if (!path.empty()) std::printf("  wrote %s %s\n", what, path.c_str());
+    return 0;
+}
+
+struct ValidateOptionText {
+    std::string set, target = "0.5", threads = "0", json, text;
+};
+
+int run_design_validate(const ValidateOptionText& o) {
+    const double target = number(o.target, "--target", 1e-6, 100);
+    const long threads = parse_int(o.threads, "--threads", 0, 4096);
+    for (auto [path, what] : {std::pair{o.json, "--json"}, std::pair{o.text, "--text"}})
+        if (!path.empty()) check_output_path(path, what);
+    const std::string spec = o.set.starts_with("designed:") ? o.set : "designed:" + o.set;
+    spectral::load_designed_set(std::string_view(spec).substr(9), "SET");  // fail early on a bad set
+    std::unique_ptr<tbb::global_control> limit;
+    if (threads > 0)
+        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                      static_cast<size_t>(threads));
+    const auto r = spectral::validate_designed_set(spec, target, [](const std::string& line) {
+        std::printf("%s\n", line.c_str());
+        std::fflush(stdout);
+    });
+    const std::string text = spectral::validation_text(r);
+    std::printf("%s", text.c_str());
+    if (!o.json.empty()) {
+        io::write_text_file(o.json, spectral::validation_json(r));
+        std::printf("  wrote JSON %s\n", o.json.c_str());
+    }
+    if (!o.text.empty()) {
+        io::write_text_file(o.text, text);
+        std::printf("  wrote text %s\n", o.text.c_str());
+    }
+    return 0;
+}
+
 }  // namespace
 
 void register_design(CLI::App& root, Action& chosen) {
@@ -201,6 +341,8 @@ void register_design(CLI::App& root, Action& chosen) {
         "nodes", "optimise N wavelength nodes and XYZ weights for a range of films; writes a designed:FILE.json set");
     auto o = std::make_shared<DesignOptionText>();
     nodes->add_option("--nodes", o->nodes, "number of wavelength nodes N (3..256)")->capture_default_str();
+    nodes->add_option("--thickness", o->thickness, "design range of film thickness MIN:MAX (nm)")
+        ->capture_default_str();
     add_design_options(nodes, *o);
     nodes->add_option("--target", o->target, "stop the multistart once max dE00 <= TARGET (0 = run every start)")
         ->capture_default_str();
@@ -210,10 +352,41 @@ void register_design(CLI::App& root, Action& chosen) {
         std::string cmd = "plateau design nodes";
         for (const auto* opt : nodes->get_options())
             if (opt->count() > 0 && opt->get_name() != "--out" && opt->get_name() != "--help")
-                for (const auto& r : opt->results()) cmd += " " + opt->get_name() + (opt->get_expected_min() > 0 ? " " + r : "");
+                for (const auto& r : opt->results())
+                    cmd += " " + opt->get_name() + (opt->get_expected_min() > 0 ? " " + r : "");
         o->command_line = cmd;
         chosen = [o] { return run_design_nodes(*o); };
     });
+
+    auto* curve = design->add_subcommand(
+        "curve", "the minimal-N curve: smallest N reaching each dE00 target over 0-D, designed vs fixed families");
+    auto c = std::make_shared<CurveOptionText>();
+    curve->add_option("--targets", c->targets, "dE00 targets, comma-separated")->capture_default_str();
+    curve->add_option("--ranges", c->ranges, "design ranges: the largest thickness D in nm, comma-separated")
+        ->capture_default_str();
+    curve->add_option("--families", c->families, "fixed families to compare (uniform, wavenumber, gauss)")
+        ->capture_default_str();
+    curve->add_option("--max-fixed", c->max_fixed, "largest N tried for a fixed family")->capture_default_str();
+    curve->add_option("--max-designed", c->max_designed, "largest N tried for the designer")->capture_default_str();
+    add_design_options(curve, c->design);
+    curve->add_option("--json", c->json, "write the curve as JSON");
+    curve->add_option("--csv", c->csv, "write the curve as CSV (range_nm,target_dE00,method,nodes,max_dE00)");
+    curve->add_option("--md", c->md, "write the table as Markdown");
+    curve->add_option("--png", c->png, "write the chart as PNG");
+    curve->add_option("--size", c->size, "PNG size WIDTHxHEIGHT")->capture_default_str();
+    curve->callback([&chosen, c] { chosen = [c] { return run_design_curve(*c); }; });
+
+    auto* validate = design->add_subcommand(
+        "validate",
+        "a designed set on what its design did not see: held-out grid, angles to 85 deg, thicker films, "
+        "other illuminant/observer, water, stacks of 4");
+    auto v = std::make_shared<ValidateOptionText>();
+    validate->add_option("SET", v->set, "designed:NAME, designed:FILE.json, NAME or FILE.json")->required();
+    validate->add_option("--target", v->target, "the dE00 bound whose extent is reported")->capture_default_str();
+    validate->add_option("--threads", v->threads, "worker threads (0 = all cores)")->capture_default_str();
+    validate->add_option("--json", v->json, "write the validation as JSON");
+    validate->add_option("--text", v->text, "write the table as text");
+    validate->callback([&chosen, v] { chosen = [v] { return run_design_validate(*v); }; });
 }
 
 }  // namespace plateau::cli

@@ -1,4 +1,6 @@
 // Designed node sets (spectral/designed.h) and the designer (spectral/designer.h).
+#include "spectral/designed.h"
+
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
@@ -8,9 +10,8 @@
 
 #include "colour/delta_e.h"
 #include "common/parse.h"
-#include "support/error_of.h"
-#include "spectral/designed.h"
 #include "spectral/designer.h"
+#include "support/error_of.h"
 
 using namespace plateau;
 using namespace plateau::spectral;
