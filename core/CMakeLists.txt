@@ -71,6 +71,7 @@ add_library(plateau_core STATIC
   render/scene_build.cpp
   render/image_study.cpp
   render/vertex_colours.cpp
+  render/auto_scheme.cpp
   ${_presets_cpp}
   geometry/types.cpp
   geometry/vec4.cpp

@@ -57,8 +57,9 @@ namespace {
 ImageStudyEntry timed(const SceneSettings& s, const BuiltScene& b, const std::string& spec, int repeats,
                       RenderResult& last, const RenderFunction& render) {
     ImageStudyEntry e;
-    const auto scheme = make_scene_scheme(s, spec);
-    e.scheme = scheme->name();
+    std::string why;
+    const auto scheme = make_scene_scheme(s, b, spec, &why);
+    e.scheme = why.empty() ? scheme->name() : spec + "=" + scheme->name();
     RenderSettings rs = s.render;
     rs.progress = false;
     rs.aovs.clear();

@@ -104,7 +104,15 @@ struct AnimationFrame {
 BuiltScene build_scene(const SceneSettings& s, const AnimationFrame& frame);
 
 /// The scheme of a scene (its render settings' scheme, illuminant, observer, ior, threshold).
+/// `auto:TOL` needs the built scene (the overload below); here it is an error.
 std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const std::string& scheme_spec);
+/// The same for a built scene, resolving `auto:TOL` to the cheapest scheme that keeps ΔE00 ≤ TOL
+/// over the scene's own range of thickness and incidence (render/auto_scheme.h); `explanation`,
+/// when given, receives what was chosen and why (empty for other specs).
+std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const BuiltScene& built,
+                                                    const std::string& scheme_spec, std::string* explanation = nullptr);
+/// Checks a scene's scheme spec without building anything (auto:TOL: its tolerance).
+void validate_scene_scheme(const SceneSettings& s, const std::string& scheme_spec);
 
 /// Header metadata of a render: scheme, nodes, polarisation, seed, timings, version, scene.
 std::vector<io::ImageAttribute> render_metadata(const SceneSettings& s, const RenderResult& r);

@@ -10,6 +10,7 @@
 #include "geometry/polytope.h"
 #include "geometry/vec4.h"
 #include "optics/ior.h"
+#include "render/auto_scheme.h"
 #include "render/scene.h"
 
 namespace plateau::render {
@@ -17,14 +18,44 @@ namespace plateau::render {
 namespace fs = std::filesystem;
 using Imath::V3d;
 
-std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const std::string& spec) {
+namespace {
+spectral::SchemeOptions scene_scheme_options(const SceneSettings& s) {
     spectral::SchemeOptions o;
     o.illuminant = colour::Illuminant::parse(s.illuminant, "render.illuminant");
     o.observer = colour::parse_observer(s.observer, "render.observer");
     o.ior = optics::IorModel::parse(s.ior, "film.ior");
     o.incoherent_above_nm = s.incoherent_above_nm.value_or(-1.0);
     o.seed = s.render.seed;
-    return spectral::make_scheme(spec, o, "render.scheme");
+    return o;
+}
+}  // namespace
+
+std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const std::string& spec) {
+    if (is_auto_scheme(spec)) {
+        parse_auto_tolerance(spec, "render.scheme");
+        throw Error("render.scheme: '" + spec +
+                    "': auto:TOL is chosen from a built scene (plateau render, study images)");
+    }
+    return spectral::make_scheme(spec, scene_scheme_options(s), "render.scheme");
+}
+
+std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const BuiltScene& b,
+                                                    const std::string& spec, std::string* explanation) {
+    if (explanation) explanation->clear();
+    if (!is_auto_scheme(spec)) return make_scene_scheme(s, spec);
+    const double tol = parse_auto_tolerance(spec, "render.scheme");
+    const spectral::SchemeOptions o = scene_scheme_options(s);
+    const SceneFilmRange range = probe_film_range(s.camera, b.scene(), b.field->min_nm(), b.field->max_nm());
+    const AutoChoice choice = choose_scheme_for_range(range, tol, o);
+    if (explanation) *explanation = choice.explanation;
+    return spectral::make_scheme(choice.spec, o, "render.scheme");
+}
+
+void validate_scene_scheme(const SceneSettings& s, const std::string& spec) {
+    if (is_auto_scheme(spec))
+        parse_auto_tolerance(spec, "render.scheme");
+    else
+        make_scene_scheme(s, spec);
 }
 
 namespace {

@@ -223,7 +223,7 @@ SceneSettings parse_scene(const std::string& text, const std::string& filename, 
     parse_output(root.get_object("output"), s);
     root.finish();
     // Validate the scheme now, so a bad scheme fails before anything is built.
-    make_scene_scheme(s, s.scheme);
+    validate_scene_scheme(s, s.scheme);
     return s;
 }
 

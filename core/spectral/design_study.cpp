@@ -134,8 +134,8 @@ CurveResult run_design_curve(const CurveConfig& c, const DesignProgress& progres
             res.designs.push_back({D, n, r.design_grid.max_R, r.held_out.max_R, seconds_since(ts), r.start});
             if (progress)
                 progress("  designed " + std::to_string(n) + " nodes: held-out max " + fmt("%.4g", r.held_out.max_R) +
-                         " (design grid " + fmt("%.4g", r.design_grid.max_R) + ", " +
-                         fmt("%.0f s", seconds_since(ts)) + ")");
+                         " (design grid " + fmt("%.4g", r.design_grid.max_R) + ", " + fmt("%.0f s", seconds_since(ts)) +
+                         ")");
             return r.held_out.max_R <= t;
         };
         // The smallest N is non-decreasing as the target shrinks and as the range grows: the
@@ -171,8 +171,7 @@ CurveResult run_design_curve(const CurveConfig& c, const DesignProgress& progres
             }
             if (progress)
                 progress("  designed: dE00 <= " + format_shortest(t) + " from N = " +
-                         (p.nodes > 0 ? std::to_string(p.nodes) : "(none)") + " (max " + fmt("%.3g", p.max_dE00) +
-                         ")");
+                         (p.nodes > 0 ? std::to_string(p.nodes) : "(none)") + " (max " + fmt("%.3g", p.max_dE00) + ")");
             res.points.push_back(p);
         }
     }
@@ -315,7 +314,8 @@ ValidationResult validate_designed_set(const std::string& spec_text, double targ
         o.incoherent_above_nm = -1;
         const auto scheme = make_scheme(spec_text, o);
         std::map<double, double> by_d;
-        for (const auto& p : grid.point_errors(*scheme)) by_d[p.thickness_nm] = std::max(by_d[p.thickness_nm], p.dE00_R);
+        for (const auto& p : grid.point_errors(*scheme))
+            by_d[p.thickness_nm] = std::max(by_d[p.thickness_nm], p.dE00_R);
         res.holds_to_nm = base.thickness_max_nm;
         holding = true;
         for (const auto& [d, e] : by_d) {
@@ -366,8 +366,7 @@ ValidationResult validate_designed_set(const std::string& spec_text, double targ
         for (const auto& s : r.schemes) {
             std::vector<double> e;
             for (const auto& p : s.points) e.push_back(p.dE00_R);
-            res.rows.push_back(
-                {label, s.name, s.dE00_R.all.max, percentile_of(e, 99), s.dE00_R.all.max_at_nm, 0.0});
+            res.rows.push_back({label, s.name, s.dE00_R.all.max, percentile_of(e, 99), s.dE00_R.all.max_at_nm, 0.0});
         }
         note("  " + label + ": " + schemes.front() + " max " + fmt("%.3g", res.rows[res.rows.size() - 4].max_dE00));
     }
@@ -403,11 +402,11 @@ std::string validation_json(const ValidationResult& r) {
 }
 
 std::string validation_text(const ValidationResult& r) {
-    std::string out = "validation of " + r.spec + " (" + std::to_string(r.set.nodes_nm.size()) + " nodes, designed for " +
-                      format_shortest(r.set.thickness_min_nm) + "-" + format_shortest(r.set.thickness_max_nm) +
-                      " nm, " + format_shortest(r.set.angle_min_deg) + "-" + format_shortest(r.set.angle_max_deg) +
-                      " deg, " + r.set.illuminant + ", CIE " + r.set.observer + ", n = " + r.set.ior +
-                      "); max dE00 (p99), reflected, against full:\n";
+    std::string out = "validation of " + r.spec + " (" + std::to_string(r.set.nodes_nm.size()) +
+                      " nodes, designed for " + format_shortest(r.set.thickness_min_nm) + "-" +
+                      format_shortest(r.set.thickness_max_nm) + " nm, " + format_shortest(r.set.angle_min_deg) + "-" +
+                      format_shortest(r.set.angle_max_deg) + " deg, " + r.set.illuminant + ", CIE " + r.set.observer +
+                      ", n = " + r.set.ior + "); max dE00 (p99), reflected, against full:\n";
     char buf[512];
     std::snprintf(buf, sizeof buf, "  %-52s", "condition");
     out += buf;

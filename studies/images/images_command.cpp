@@ -47,7 +47,7 @@ int run_images(const ImagesOptions& o) {
     if (!(o.heat_max > 0)) throw Error("--heat-max: must be > 0");
     const render::SceneSettings s = render::load_scene_or_preset(o.scene, o.preset, sets);
     const auto schemes = spectral::split_scheme_list(o.schemes, "--schemes");
-    for (const auto& spec : schemes) render::make_scene_scheme(s, spec);  // validate all first
+    for (const auto& spec : schemes) render::validate_scene_scheme(s, spec);  // validate all first
     for (auto [p, what] : {std::pair{o.csv, "--csv"}, std::pair{o.json, "--json"}, std::pair{o.png, "--png"}})
         if (!p.empty()) io::check_writable_destination(p, what);
     if (!o.heatmaps.empty()) {

@@ -113,7 +113,9 @@ int run_render(const RenderOptions& o) {
 
     const auto t0 = std::chrono::steady_clock::now();
     const render::BuiltScene built = render::build_scene(s);
-    const auto scheme = render::make_scene_scheme(s, s.scheme);
+    std::string why;
+    const auto scheme = render::make_scene_scheme(s, built, s.scheme, &why);
+    if (!why.empty() && mpi::is_root()) std::printf("%s\n", why.c_str());
     const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     if (o.frames == 0) {

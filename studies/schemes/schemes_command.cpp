@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "spectral/designed.h"
 #include "spectral/scheme.h"
 
 namespace plateau::cli {
@@ -20,6 +21,14 @@ int run_schemes() {
         }
         std::printf("  %-22s %s\n", d.spec.c_str(), d.description.c_str());
         if (!d.parameters.empty()) std::printf("  %-22s   parameters: %s\n", "", d.parameters.c_str());
+    }
+    std::printf("\nShipped designed node sets (designed:NAME; data/designed/NAME.json, compiled in):\n");
+    for (const auto& name : spectral::shipped_designed_sets()) {
+        const auto set = spectral::load_designed_set(name, "designed");
+        std::printf("  %-10s %3zu nodes  films %g-%g nm at %g-%g deg, %s, CIE %s, n = %s: held-out max dE00 %.3g\n",
+                    name.c_str(), set.nodes_nm.size(), set.thickness_min_nm, set.thickness_max_nm, set.angle_min_deg,
+                    set.angle_max_deg, set.illuminant.c_str(), set.observer.c_str(), set.ior.c_str(),
+                    set.held_out.max_R);
     }
     std::printf(
         "\nOptions of every scheme: --illuminant D65|A|E|blackbody:K, --observer 1931|1964,\n"
