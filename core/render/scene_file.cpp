@@ -16,6 +16,7 @@
 #include "common/version.h"
 #include "geometry/cluster_factory.h"
 #include "geometry/evolver_io.h"
+#include "render/auto_scheme.h"
 #include "render/aov.h"
 #include "render/presets.h"
 #include "render/scene.h"
@@ -268,11 +269,18 @@ SceneSettings parse_scene(const std::string& text, const std::string& filename, 
     parse_output(root.get_object("output"), s);
     root.finish();
     // Validate the scheme now, so a bad scheme fails before anything is built.
-    const auto scheme = make_scene_scheme(s, s.scheme);
-    const auto* path = dynamic_cast<const spectral::SpectralPathScheme*>(scheme.get());
-    if (s.render.spectral && (!path || path->stochastic()))
-        throw Error(filename + ": output.spectral: needs a deterministic spectral-path scheme (render.scheme is " +
-                    s.scheme + ")");
+    if (is_auto_scheme(s.scheme)) {
+        validate_scene_scheme(s, s.scheme);
+        if (s.render.spectral)
+            throw Error(filename + ": output.spectral: needs a named deterministic spectral-path scheme (render.scheme is " +
+                        s.scheme + ", chosen only when the scene is built)");
+    } else {
+        const auto scheme = make_scene_scheme(s, s.scheme);
+        const auto* path = dynamic_cast<const spectral::SpectralPathScheme*>(scheme.get());
+        if (s.render.spectral && (!path || path->stochastic()))
+            throw Error(filename + ": output.spectral: needs a deterministic spectral-path scheme (render.scheme is " +
+                        s.scheme + ")");
+    }
     return s;
 }
 

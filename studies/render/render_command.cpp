@@ -20,6 +20,7 @@
 #include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "io/ocio.h"
+#include "render/auto_scheme.h"
 #include "render/distributed.h"
 #include "render/scene.h"
 
@@ -185,14 +186,18 @@ int run_render(const RenderOptions& o) {
         const std::string name = o.frames_given && std::string(what) != "output.ocio" ? frame_path(p, 0) : p;
         io::check_output_name(name, what, output_extensions(what));
     }
-    const auto scheme = render::make_scene_scheme(s, s.scheme);
     const bool distributed = mpi::active() && mpi::size() > 1;
-    limits::check_memory(
-        render::render_memory_bytes(s.camera.width, s.camera.height, s.render, scheme->node_count(),
-                                    distributed && mpi::is_root()),
-        "the render (" + std::to_string(s.camera.width) + "x" + std::to_string(s.camera.height) +
-            (s.render.spectral ? ", " + std::to_string(scheme->node_count()) + " spectral channels" : std::string()) +
-            (s.render.aovs.empty() ? std::string() : ", AOVs") + ")");
+    // The render must fit in memory: checked before the build when the scheme is named, after it
+    // when render.scheme = auto:TOL chooses from the built scene.
+    auto check_render_memory = [&](const spectral::Scheme& scheme) {
+        limits::check_memory(
+            render::render_memory_bytes(s.camera.width, s.camera.height, s.render, scheme.node_count(),
+                                        distributed && mpi::is_root()),
+            "the render (" + std::to_string(s.camera.width) + "x" + std::to_string(s.camera.height) +
+                (s.render.spectral ? ", " + std::to_string(scheme.node_count()) + " spectral channels" : std::string()) +
+                (s.render.aovs.empty() ? std::string() : ", AOVs") + ")");
+    };
+    if (!render::is_auto_scheme(s.scheme)) check_render_memory(*render::make_scene_scheme(s, s.scheme));
     OutputDirectory out_dir(mpi::is_root() ? o.out_dir : "");
     for (auto [p, what] : {std::pair{s.output.exr, "output.exr"}, std::pair{s.output.png, "output.png"},
                            std::pair{s.output.ocio, "output.ocio"}})
@@ -201,6 +206,10 @@ int run_render(const RenderOptions& o) {
 
     const auto t0 = std::chrono::steady_clock::now();
     const render::BuiltScene built = render::build_scene(s);
+    std::string why;
+    const auto scheme = render::make_scene_scheme(s, built, s.scheme, &why);
+    if (!why.empty() && mpi::is_root()) std::printf("%s\n", why.c_str());
+    if (render::is_auto_scheme(s.scheme)) check_render_memory(*scheme);
     const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     if (!o.frames_given) {
