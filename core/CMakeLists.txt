@@ -70,6 +70,7 @@ add_library(plateau_core STATIC
   geometry/mesh_io.cpp
   geometry/cluster_factory.cpp
   thickness/thickness_field.cpp
+  thickness/drainage.cpp
   ${_cie_cpp}
 )
 add_library(plateau::core ALIAS plateau_core)

@@ -42,6 +42,38 @@ public:
         }
     }
 
+    /// Calls visit(prim, best_d2&) for every primitive whose box lies within sqrt(best_d2) of p,
+    /// nearer boxes first; visit may lower best_d2 (closest-point queries) to prune the rest.
+    template <class Visit>
+    void nearest(const Vec3& p, double& best_d2, Visit&& visit) const {
+        if (m_nodes.empty()) return;
+        std::uint32_t stack[128];
+        int sp = 0;
+        stack[sp++] = 0;
+        while (sp > 0) {
+            const Node& n = m_nodes[stack[--sp]];
+            if (box_distance2(n.box, p) > best_d2) continue;
+            if (n.count > 0) {
+                for (std::uint32_t i = 0; i < n.count; ++i) visit(m_prims[n.first + i], best_d2);
+                continue;
+            }
+            const std::uint32_t a = n.first, b = n.first + 1;
+            const bool a_first = box_distance2(m_nodes[a].box, p) <= box_distance2(m_nodes[b].box, p);
+            stack[sp++] = a_first ? b : a;
+            stack[sp++] = a_first ? a : b;
+        }
+    }
+
+    /// Squared distance from p to the box (0 inside).
+    static double box_distance2(const Box3& b, const Vec3& p) {
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) {
+            const double d = std::max({b.min[k] - p[k], 0.0, p[k] - b.max[k]});
+            d2 += d * d;
+        }
+        return d2;
+    }
+
 private:
     struct Node {
         Box3 box;

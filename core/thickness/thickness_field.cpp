@@ -92,6 +92,31 @@ void validate(const ThicknessParams& p, std::string_view what) {
     if (!(p.frequency > 0 && p.frequency <= 1e6))
         bad(what, "frequency", format_shortest(p.frequency), "must be in (0, 1e6]");
     if (!(p.up.length() > 0) || !std::isfinite(p.up.length())) bad(what, "up", "0:0:0", "must be a non-zero vector");
+    check_range(what, "time_s", p.time_s, 0, 1e10);
+    if (p.model == ThicknessModel::Noise && p.time_s != 0)
+        bad(what, "time_s", format_shortest(p.time_s), "the noise field does not evolve; set model=drainage");
+    const DrainageParams& d = p.drainage;
+    const auto positive = [&](const char* key, double v, double hi) {
+        if (!(v > 0 && v <= hi)) bad(what, key, format_shortest(v), "must be in (0, " + format_shortest(hi) + "]");
+    };
+    check_range(what, "initial_nm", d.initial_nm, 0, 1e6);
+    positive("viscosity_mPa_s", d.viscosity_mPa_s, 1e9);
+    positive("density_kg_m3", d.density_kg_m3, 1e5);
+    check_range(what, "gravity_m_s2", d.gravity_m_s2, 0, 1e4);
+    check_range(what, "slip_nm", d.slip_nm, 0, 1e9);
+    check_range(what, "floor_nm", d.floor_nm, 0, 1e5);
+    check_range(what, "evaporation_nm_s", d.evaporation_nm_s, 0, 1e6);
+    positive("unit_m", d.unit_m, 1e3);
+    check_range(what, "mesh_resolution", d.mesh_resolution, 0, 256);
+    check_range(what, "order", d.order, 1, 2);
+    if (!(d.cfl > 0 && d.cfl <= 1))
+        bad(what, "cfl", format_shortest(d.cfl),
+            "must be in (0, 1]: the explicit upwind scheme is monotone, and keeps the thickness at or above "
+            "floor_nm, only for steps up to the step rule's limit");
+    check_range(what, "step_s", d.step_s, 0, 1e10);
+    if (d.initial == DrainageParams::Initial::Uniform && d.initial_nm < d.floor_nm)
+        bad(what, "initial_nm", format_shortest(d.initial_nm),
+            "is below floor_nm=" + format_shortest(d.floor_nm) + " (the black film is the thinnest state)");
 }
 
 }  // namespace
@@ -173,9 +198,34 @@ double ThicknessField::thickness_nm(int film_id, const Vec3& p, const BubbleFram
 }
 
 const std::vector<std::string>& thickness_param_keys() {
-    static const std::vector<std::string> keys{"base_nm",  "amplitude_nm", "top_nm", "bottom_nm", "anisotropy",
-                                               "octaves",  "lacunarity",   "gain",   "warp",      "frequency",
-                                               "relative", "seed",         "up"};
+    static const std::vector<std::string> keys{"base_nm",
+                                               "amplitude_nm",
+                                               "top_nm",
+                                               "bottom_nm",
+                                               "anisotropy",
+                                               "octaves",
+                                               "lacunarity",
+                                               "gain",
+                                               "warp",
+                                               "frequency",
+                                               "relative",
+                                               "seed",
+                                               "up",
+                                               "model",
+                                               "time_s",
+                                               "initial",
+                                               "initial_nm",
+                                               "viscosity_mPa_s",
+                                               "density_kg_m3",
+                                               "gravity_m_s2",
+                                               "slip_nm",
+                                               "floor_nm",
+                                               "evaporation_nm_s",
+                                               "unit_m",
+                                               "mesh_resolution",
+                                               "order",
+                                               "cfl",
+                                               "step_s"};
     return keys;
 }
 
@@ -236,7 +286,53 @@ ThicknessParams parse_thickness_params(std::string_view text, std::string_view w
                 if (parts.size() != 3) bad(what, key, value, "expected x, y, z, -x, -y, -z or X:Y:Z");
                 for (int k = 0; k < 3; ++k) p.up[k] = parse_double(parts[k], label);
             }
-        } else {
+        } else if (key == "model") {
+            if (value == "noise")
+                p.model = ThicknessModel::Noise;
+            else if (value == "drainage")
+                p.model = ThicknessModel::Drainage;
+            else
+                bad(what, key, value, "expected noise or drainage");
+        } else if (key == "time_s")
+            p.time_s = parse_double(value, label);
+        else if (key == "initial") {
+            if (value == "uniform")
+                p.drainage.initial = DrainageParams::Initial::Uniform;
+            else if (value == "noise")
+                p.drainage.initial = DrainageParams::Initial::Noise;
+            else
+                bad(what, key, value, "expected uniform or noise");
+        } else if (key == "initial_nm")
+            p.drainage.initial_nm = parse_double(value, label);
+        else if (key == "viscosity_mPa_s")
+            p.drainage.viscosity_mPa_s = parse_double(value, label);
+        else if (key == "density_kg_m3")
+            p.drainage.density_kg_m3 = parse_double(value, label);
+        else if (key == "gravity_m_s2")
+            p.drainage.gravity_m_s2 = parse_double(value, label);
+        else if (key == "slip_nm")
+            p.drainage.slip_nm = parse_double(value, label);
+        else if (key == "floor_nm") {
+            // The two equilibrium black films (Exerowa & Kruglyakov, "Foam and Foam Films", 1998).
+            if (value == "common")
+                p.drainage.floor_nm = 30;
+            else if (value == "newton")
+                p.drainage.floor_nm = 5;
+            else
+                p.drainage.floor_nm = parse_double(value, label);
+        } else if (key == "evaporation_nm_s")
+            p.drainage.evaporation_nm_s = parse_double(value, label);
+        else if (key == "unit_m")
+            p.drainage.unit_m = parse_double(value, label);
+        else if (key == "mesh_resolution")
+            p.drainage.mesh_resolution = static_cast<int>(parse_int(value, label, 0, 256));
+        else if (key == "order")
+            p.drainage.order = static_cast<int>(parse_int(value, label, 1, 2));
+        else if (key == "cfl")
+            p.drainage.cfl = parse_double(value, label);
+        else if (key == "step_s")
+            p.drainage.step_s = parse_double(value, label);
+        else {
             std::string keys;
             for (const auto& k : thickness_param_keys()) keys += (keys.empty() ? "" : ", ") + k;
             throw Error(std::string(what) + ": unknown key '" + key + "' (keys: " + keys + ")");
@@ -248,11 +344,28 @@ ThicknessParams parse_thickness_params(std::string_view text, std::string_view w
 
 std::string format_thickness_params(const ThicknessParams& p) {
     auto f = format_shortest;
-    return "base_nm=" + f(p.base_nm) + ",amplitude_nm=" + f(p.amplitude_nm) + ",top_nm=" + f(p.top_nm) +
-           ",bottom_nm=" + f(p.bottom_nm) + ",anisotropy=" + f(p.anisotropy) + ",octaves=" + std::to_string(p.octaves) +
-           ",lacunarity=" + f(p.lacunarity) + ",gain=" + f(p.gain) + ",warp=" + f(p.warp) +
-           ",frequency=" + f(p.frequency) + ",relative=" + (p.relative ? "1" : "0") +
-           ",seed=" + std::to_string(p.seed) + ",up=" + f(p.up.x) + ":" + f(p.up.y) + ":" + f(p.up.z);
+    std::string s = "base_nm=" + f(p.base_nm) + ",amplitude_nm=" + f(p.amplitude_nm) + ",top_nm=" + f(p.top_nm) +
+                    ",bottom_nm=" + f(p.bottom_nm) + ",anisotropy=" + f(p.anisotropy) +
+                    ",octaves=" + std::to_string(p.octaves) + ",lacunarity=" + f(p.lacunarity) + ",gain=" + f(p.gain) +
+                    ",warp=" + f(p.warp) + ",frequency=" + f(p.frequency) + ",relative=" + (p.relative ? "1" : "0") +
+                    ",seed=" + std::to_string(p.seed) + ",up=" + f(p.up.x) + ":" + f(p.up.y) + ":" + f(p.up.z);
+    if (p.model == ThicknessModel::Drainage) {
+        s += ',';
+        s += format_drainage_params(p);
+    }
+    return s;
+}
+
+std::string format_drainage_params(const ThicknessParams& p) {
+    auto f = format_shortest;
+    const DrainageParams& d = p.drainage;
+    return "model=drainage,time_s=" + f(p.time_s) +
+           ",initial=" + (d.initial == DrainageParams::Initial::Noise ? "noise" : "uniform") +
+           ",initial_nm=" + f(d.initial_nm) + ",viscosity_mPa_s=" + f(d.viscosity_mPa_s) +
+           ",density_kg_m3=" + f(d.density_kg_m3) + ",gravity_m_s2=" + f(d.gravity_m_s2) + ",slip_nm=" + f(d.slip_nm) +
+           ",floor_nm=" + f(d.floor_nm) + ",evaporation_nm_s=" + f(d.evaporation_nm_s) + ",unit_m=" + f(d.unit_m) +
+           ",mesh_resolution=" + std::to_string(d.mesh_resolution) + ",order=" + std::to_string(d.order) +
+           ",cfl=" + f(d.cfl) + ",step_s=" + f(d.step_s);
 }
 
 }  // namespace plateau::thickness

@@ -18,6 +18,11 @@
 //
 // Deterministic for a seed; each film's noise uses a seed derived from (seed, film id).
 // Thread-safe (all const) and cheap: (octaves + 3) noise lookups per call.
+//
+// `model` chooses between this noise field (the default) and the drainage model
+// (thickness/drainage.h): the thin-film equation solved on the films' meshes, with the noise
+// field or a uniform thickness as its initial state and `time_s` the time since the films
+// formed. Both share the parameters below and their "key=value,..." text form.
 #pragma once
 
 #include <Imath/ImathBox.h>
@@ -31,6 +36,35 @@
 namespace plateau::thickness {
 
 using Vec3 = Imath::V3d;
+
+/// Which thickness model a scene uses.
+enum class ThicknessModel {
+    Noise,     ///< the noise field of this header (the paper's choice)
+    Drainage,  ///< gravity drainage of the films (thickness/drainage.h)
+};
+
+/// The drainage model's parameters (docs/design.md §5.1). SI units unless the name says otherwise.
+struct DrainageParams {
+    enum class Initial {
+        Uniform,  ///< initial_nm everywhere
+        Noise,    ///< the noise field of the same ThicknessParams
+    };
+    Initial initial = Initial::Uniform;
+    double initial_nm = 1000;      ///< uniform initial thickness
+    double viscosity_mPa_s = 1.0;  ///< μ of the film liquid (water at 20 °C: 1.002 mPa·s)
+    double density_kg_m3 = 1000;   ///< ρ of the film liquid
+    double gravity_m_s2 = 9.81;    ///< g, along −up
+    /// Interfacial slip length b: 0 = immobile (tangentially rigid) interfaces; b > 0 partially
+    /// mobile ones, which drain (1 + 6b/h) times faster (docs/design.md §5.1).
+    double slip_nm = 0;
+    double floor_nm = 30;         ///< black-film thickness where thinning stops (common black film 30, Newton 5)
+    double evaporation_nm_s = 0;  ///< uniform thinning rate by evaporation, down to the floor
+    double unit_m = 0.01;         ///< metres per world unit
+    int mesh_resolution = 0;      ///< film tessellation: analytic subdivisions / mesh refinement; 0 = automatic
+    int order = 2;                ///< 1: first-order upwind, Euler; 2: limited MUSCL, SSP Runge–Kutta 2
+    double cfl = 0.9;             ///< the step as a fraction of the step rule's limit, (0, 1]
+    double step_s = 0;            ///< > 0: fixed time step (an error where the step rule forbids it)
+};
 
 struct ThicknessParams {
     double base_nm = 500;       ///< thickness at mid-height of a bubble
@@ -46,6 +80,9 @@ struct ThicknessParams {
     bool relative = true;  ///< unit = the bubble's half-height (true) or the world unit
     std::uint64_t seed = 1;
     Vec3 up{0, 1, 0};  ///< unit vector, against gravity
+    ThicknessModel model = ThicknessModel::Noise;
+    double time_s = 0;  ///< drainage: seconds since the films formed (the noise field does not evolve)
+    DrainageParams drainage;
 };
 
 /// Where a film's bubble is: the gravity profile and relative noise coordinates use it.
@@ -83,11 +120,17 @@ private:
 
 /// Parses "key=value,key=value,..." over `base`. Keys: base_nm, amplitude_nm, top_nm, bottom_nm,
 /// anisotropy, octaves, lacunarity, gain, warp, frequency, relative (0/1/true/false), seed,
-/// up (x, y, z, -x, -y, -z or X:Y:Z). Errors name `what`, the key and the value, and list the
-/// keys for an unknown one. The result is validated like the ThicknessField constructor.
+/// up (x, y, z, -x, -y, -z or X:Y:Z); model (noise, drainage), time_s; and the drainage
+/// parameters initial (uniform, noise), initial_nm, viscosity_mPa_s, density_kg_m3, gravity_m_s2,
+/// slip_nm, floor_nm (a number, common = 30 or newton = 5), evaporation_nm_s, unit_m,
+/// mesh_resolution, order (1, 2), cfl, step_s. Errors name `what`, the key and the value, and list the keys for
+/// an unknown one. The result is validated like the ThicknessField constructor.
 ThicknessParams parse_thickness_params(std::string_view text, std::string_view what, ThicknessParams base = {});
-/// The canonical "key=value,..." text of every parameter (parse_thickness_params reads it back).
+/// The canonical "key=value,..." text of every parameter (parse_thickness_params reads it back);
+/// the model and drainage keys only for the drainage model, so the noise field's text is unchanged.
 std::string format_thickness_params(const ThicknessParams& p);
+/// The model and drainage keys alone ("model=drainage,time_s=...,initial=...,...").
+std::string format_drainage_params(const ThicknessParams& p);
 /// The keys, in documentation order.
 const std::vector<std::string>& thickness_param_keys();
 
