@@ -22,6 +22,10 @@
 namespace plateau::geometry {
 class Cluster;
 }
+namespace plateau::thickness {
+class DrainageField;
+struct DrainageState;
+}  // namespace plateau::thickness
 
 namespace plateau::render {
 
@@ -83,6 +87,11 @@ struct BuiltScene {
     /// world point to its material point in frame 0.
     std::vector<int> reference_film;
     std::function<Imath::V3d(const Imath::V3d&)> to_material;
+    /// film.thickness.model = drainage: the solver on the films' meshes (one for every frame of a
+    /// sequence) and its solution at this scene's time; the thickness is looked up on it.
+    std::shared_ptr<const thickness::DrainageField> drainage;
+    std::shared_ptr<const thickness::DrainageState> drainage_state;
+    double drainage_solve_s = 0;  ///< wall time of building and solving the drainage for this scene
     FilmScene scene() const;
     ~BuiltScene();
     BuiltScene();
@@ -100,6 +109,9 @@ struct AnimationFrame {
     std::array<double, 6> rotate4d_per_frame_deg{};
     double drift_per_frame = 0;
     const BuiltScene* reference = nullptr;  ///< frame 0 (built with build_scene(s))
+    /// Drainage: this frame's time since the films formed (unset: the scene's film.thickness.time_s).
+    /// The solution is the reference's solver at that time, carried with the material points.
+    std::optional<double> time_s;
 };
 BuiltScene build_scene(const SceneSettings& s, const AnimationFrame& frame);
 

@@ -1,5 +1,6 @@
 // Plateau — scenes: SceneSettings to the cluster, tracer, environment and thickness field a
 // render needs, the scene's scheme, and the metadata written with a render.
+#include <chrono>
 #include <filesystem>
 #include <map>
 
@@ -11,6 +12,7 @@
 #include "geometry/vec4.h"
 #include "optics/ior.h"
 #include "render/scene.h"
+#include "thickness/drainage.h"
 
 namespace plateau::render {
 
@@ -62,6 +64,20 @@ FilmScene BuiltScene::scene() const {
     fs.environment = environment.get();
     const thickness::ThicknessField* f = field.get();
     const std::vector<thickness::BubbleFrame>* frames = &film_frames;
+    if (drainage) {
+        const thickness::DrainageField* d = drainage.get();
+        const thickness::DrainageState* st = drainage_state.get();
+        if (to_material) {
+            const std::vector<int>* ref = &reference_film;
+            const auto* map = &to_material;
+            fs.thickness_nm = [d, st, ref, map](int film, const V3d& p) {
+                return d->thickness_nm((*ref)[size_t(film)], (*map)(p), *st);
+            };
+        } else {
+            fs.thickness_nm = [d, st](int film, const V3d& p) { return d->thickness_nm(film, p, *st); };
+        }
+        return fs;
+    }
     if (to_material) {
         const std::vector<int>* ref = &reference_film;
         const auto* map = &to_material;
@@ -166,6 +182,12 @@ BuiltScene build_scene(const SceneSettings& s, const AnimationFrame& af) {
         const V3d shift = s.thickness.up * (af.drift_per_frame * af.frame);
         b.to_material = [shift](const V3d& p) { return p + shift; };
     }
+    if (ref.drainage) {
+        const auto t0 = std::chrono::steady_clock::now();
+        b.drainage = ref.drainage;
+        b.drainage_state = ref.drainage->solve(af.time_s.value_or(s.thickness.time_s));
+        b.drainage_solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     return b;
 }
 
@@ -175,6 +197,12 @@ BuiltScene build_scene(const SceneSettings& s) {
     finish_scene(s, b);
     for (size_t f = 0; f < b.cluster->films().size(); ++f)
         b.film_frames.push_back(thickness::bubble_frame(b.cluster->film_bubble(int(f)).bounds, s.thickness.up));
+    if (s.thickness.model == thickness::ThicknessModel::Drainage) {
+        const auto t0 = std::chrono::steady_clock::now();
+        b.drainage = thickness::make_drainage_field(*b.cluster, s.thickness);
+        b.drainage_state = b.drainage->solve(s.thickness.time_s);
+        b.drainage_solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     return b;
 }
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -25,25 +26,28 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr long kMaxSteps = 100'000'000;
+/// Cells whose geometric step limit is below this fraction of their film's median are merged.
+constexpr double kMergeBelow = 0.25;
 
-/// One film: its median-dual cells, edge fluxes and border sinks, in SI units.
+/// One film: its finite-volume cells (median-dual cells of its vertices, the thinnest merged
+/// with neighbours), their fluxes and border sinks, in SI units.
 struct Film {
-    std::vector<int> global;  ///< local vertex → one of its mesh vertices
-    std::vector<double> area_m2;
-    std::vector<double> border_m;   ///< per vertex: ∫ max(0, ĝ_t·n) over its border faces
-    std::vector<double> outflow_m;  ///< per vertex: border_m + Σ |w| over edges it is upwind of
+    std::vector<int> global;             ///< local vertex → one of its mesh vertices
+    std::vector<int> cell;               ///< local vertex → its cell
+    std::vector<double> vertex_area_m2;  ///< per local vertex: its dual cell
+    std::vector<double> area_m2;         ///< per cell
+    std::vector<double> border_m;        ///< per cell: ∫ max(0, ĝ_t·n) over its border faces
+    std::vector<double> outflow_m;       ///< per cell: border_m + Σ |w| over faces it is upwind of
+    /// A face between two cells, oriented along the flow: gravity carries liquid from `donor` to
+    /// `receiver` (the sign of ∫ ĝ_t·n is fixed by the geometry).
     struct Edge {
-        int a = 0, b = 0;
-        double w = 0;  ///< ∫ ĝ_t·n over the dual faces, n from a towards b (metres)
-        Vec3 d;        ///< x_b − x_a (metres)
+        int donor = 0, receiver = 0;
+        double w = 0;  ///< ∫ ĝ_t·n over the dual faces between them, n from donor to receiver (metres, ≥ 0)
+        Vec3 e;        ///< centroid of receiver − centroid of donor (metres)
     };
     std::vector<Edge> edges;
-    /// Per vertex, its edges (CSR); the sign is +1 where the vertex is `a`.
-    std::vector<int> first;
-    std::vector<int> incident;
-    std::vector<signed char> sign;
     /// Per non-degenerate triangle: local vertices, area and the gradients of its three linear
-    /// basis functions (for the vertex gradients of the second-order reconstruction).
+    /// basis functions (for the cell gradients of the second-order reconstruction).
     struct Tri {
         std::array<int, 3> v;
         double area;
@@ -56,7 +60,7 @@ struct Film {
 
 /// Per-stage work arrays.
 struct Scratch {
-    std::vector<double> flux, out, ratio, h1, h2;
+    std::vector<double> flux, out, ratio, net, h1, h2;
     std::vector<Vec3> grad;
 };
 
@@ -65,7 +69,7 @@ struct Cursor {
     double t = 0;
     std::vector<double> h;  ///< metres, per local vertex
     long steps = 0;
-    double drained = 0, evaporated = 0;
+    double drained = 0, evaporated = 0, dripped = 0;
 };
 
 /// The closest point to p on triangle abc, as barycentric weights (Ericson, "Real-Time
@@ -106,12 +110,12 @@ struct DrainageField::Impl {
     geometry::TriangleMesh mesh;
     ThicknessParams params;
     std::vector<Film> films;
-    std::vector<int> local;    ///< mesh vertex → local vertex of its film (−1: unused)
-    std::vector<int> film_of;  ///< mesh vertex → its film (−1: unused)
+    std::vector<int> local;                    ///< mesh vertex → local vertex of its film (−1: unused)
+    std::vector<int> film_of;                  ///< mesh vertex → its film (−1: unused)
     std::vector<std::vector<double>> initial;  ///< per film, metres
     double initial_volume = 0;
     // Flux F(h) = K (h³ + 6 b h²) in m²/s, K = ρ g / (12 μ); f = F − F(floor).
-    double K = 0, b = 0, floor = 0, F_floor = 0, evaporation = 0;
+    double K = 0, b = 0, floor = 0, F_floor = 0, evaporation = 0, drip = 0;
 
     mutable std::mutex mutex;
     mutable std::vector<Cursor> cursors;
@@ -127,12 +131,127 @@ struct DrainageField::Impl {
     void stage(const Film& film, const std::vector<double>& h, std::vector<double>& out, Scratch& w, double dt,
                double& drained) const;
     /// One time step (Euler for order 1, SSP Runge–Kutta 2 for order 2, then evaporation).
-    void step(const Film& film, std::vector<double>& h, Scratch& w, double dt, double& drained,
-              double& evaporated) const;
+    void step(const Film& film, std::vector<double>& h, Scratch& w, double dt, Cursor& totals) const;
     void advance(int id, Cursor& c, double t, Scratch& scratch) const;
     /// Throws when the step rule forbids a step of dt from c.
     void check_step(int id, const Cursor& c, double dt) const;
 };
+
+namespace {
+
+/// Cells from the vertices' dual cells. A cell far thinner across the flow than its film's
+/// typical cell (the slivers at the poles of a ring tessellation, the centre of a fan) would set
+/// the step of the whole film: a cell whose geometric step limit A / Σ_out w is below a quarter
+/// of the film's median is merged with the neighbour it exchanges most with, up to 64 vertices
+/// per cell (agglomeration, as agglomerated finite-volume methods coarsen a mesh). The merged
+/// cell is one finite volume; fluxes between cells are the sums over the dual faces between them,
+/// so conservation and the step rule hold as before. Deterministic: vertices are visited in order
+/// of their limit, ties by index.
+void agglomerate(Film& film, const std::vector<double>& area, const std::vector<double>& border,
+                 const std::map<std::pair<int, int>, std::pair<double, int>>& edges, const std::vector<Vec3>& where) {
+    const size_t n = area.size();
+    std::vector<std::vector<std::pair<int, double>>> adj(n);  // neighbour, w towards it
+    for (const auto& [key, value] : edges) {
+        adj[size_t(key.first)].push_back({key.second, value.first});
+        adj[size_t(key.second)].push_back({key.first, -value.first});
+    }
+    std::vector<double> limit(n, kInf);
+    for (size_t i = 0; i < n; ++i) {
+        double out = border[i];
+        for (const auto& [j, w] : adj[i]) out += std::max(0.0, w);
+        if (out > 0 && area[i] > 0) limit[i] = area[i] / out;
+    }
+    std::vector<double> finite;
+    for (double l : limit)
+        if (std::isfinite(l)) finite.push_back(l);
+    std::vector<int> root(n);
+    for (size_t i = 0; i < n; ++i) root[i] = int(i);
+    std::vector<std::vector<int>> members(n);
+    for (size_t i = 0; i < n; ++i) members[i] = {int(i)};
+    if (!finite.empty()) {
+        std::nth_element(finite.begin(), finite.begin() + long(finite.size() / 2), finite.end());
+        const double threshold = kMergeBelow * finite[finite.size() / 2];
+        std::vector<int> order(n);
+        for (size_t i = 0; i < n; ++i) order[i] = int(i);
+        std::sort(order.begin(), order.end(), [&](int a, int b) {
+            return limit[size_t(a)] < limit[size_t(b)] || (limit[size_t(a)] == limit[size_t(b)] && a < b);
+        });
+        std::map<int, std::pair<double, double>> around;  // neighbouring cell → (net w out, Σ |w|)
+        for (int v : order) {
+            if (!(limit[size_t(v)] < threshold)) break;
+            while (true) {
+                const int c = root[size_t(v)];
+                const auto& mem = members[size_t(c)];
+                if (mem.size() >= 64) break;
+                around.clear();
+                double a = 0, out = 0;
+                for (int u : mem) {
+                    a += area[size_t(u)];
+                    out += border[size_t(u)];
+                    for (const auto& [j, w] : adj[size_t(u)]) {
+                        const int d = root[size_t(j)];
+                        if (d == c) continue;
+                        auto& x = around[d];
+                        x.first += w;
+                        x.second += std::abs(w);
+                    }
+                }
+                int best = -1;
+                double strength = 0;
+                for (const auto& [d, x] : around) {
+                    out += std::max(0.0, x.first);
+                    if (x.second > strength) best = d, strength = x.second;
+                }
+                if (best < 0 || !(a < threshold * out)) break;
+                const int keep = std::min(c, best), gone = std::max(c, best);
+                for (int u : members[size_t(gone)]) root[size_t(u)] = keep;
+                members[size_t(keep)].insert(members[size_t(keep)].end(), members[size_t(gone)].begin(),
+                                             members[size_t(gone)].end());
+                members[size_t(gone)].clear();
+            }
+        }
+    }
+    // Cells numbered by their first vertex.
+    film.cell.assign(n, -1);
+    std::vector<int> cell_of_root(n, -1);
+    int cells = 0;
+    for (size_t i = 0; i < n; ++i) {
+        int& c = cell_of_root[size_t(root[i])];
+        if (c < 0) c = cells++;
+        film.cell[i] = c;
+    }
+    film.area_m2.assign(size_t(cells), 0);
+    film.border_m.assign(size_t(cells), 0);
+    std::vector<Vec3> centroid(size_t(cells), Vec3(0, 0, 0));
+    for (size_t i = 0; i < n; ++i) {
+        const auto c = size_t(film.cell[i]);
+        film.area_m2[c] += area[i];
+        film.border_m[c] += border[i];
+        centroid[c] += area[i] * where[i];
+    }
+    for (size_t c = 0; c < size_t(cells); ++c)
+        centroid[c] = film.area_m2[c] > 0 ? centroid[c] / film.area_m2[c] : Vec3(0, 0, 0);
+    for (size_t i = 0; i < n; ++i)
+        if (!(film.area_m2[size_t(film.cell[i])] > 0)) centroid[size_t(film.cell[i])] = where[i];
+    std::map<std::pair<int, int>, double> faces;
+    for (const auto& [key, value] : edges) {
+        const int a = film.cell[size_t(key.first)], b = film.cell[size_t(key.second)];
+        if (a == b) continue;
+        faces[{std::min(a, b), std::max(a, b)}] += a < b ? value.first : -value.first;
+    }
+    film.outflow_m = film.border_m;
+    for (const auto& [key, w] : faces) {
+        if (w == 0) continue;
+        const Vec3 d = centroid[size_t(key.second)] - centroid[size_t(key.first)];
+        if (w > 0)
+            film.edges.push_back({key.first, key.second, w, d});
+        else
+            film.edges.push_back({key.second, key.first, -w, -d});
+        film.outflow_m[size_t(film.edges.back().donor)] += film.edges.back().w;
+    }
+}
+
+}  // namespace
 
 void DrainageField::Impl::build_film(int id, const std::vector<int>& tris, const Vec3& g_dir, double unit_m) {
     Film& film = films[size_t(id)];
@@ -148,10 +267,9 @@ void DrainageField::Impl::build_film(int id, const std::vector<int>& tris, const
             film_of[size_t(v)] = id;
         }
     const size_t n = film.global.size();
-    film.area_m2.assign(n, 0);
-    film.border_m.assign(n, 0);
+    std::vector<double> area(n, 0), border(n, 0);
     std::map<std::pair<int, int>, std::pair<double, int>> edges;  // (a < b) → (w from a to b, triangles)
-    std::vector<Vec3> where(n);                                     // local vertex positions, metres
+    std::vector<Vec3> where(n);                                   // local vertex positions, metres
     for (size_t i = 0; i < n; ++i) where[i] = mesh.positions[size_t(film.global[i])] * unit_m;
     struct Half {
         int a, b;
@@ -170,17 +288,17 @@ void DrainageField::Impl::build_film(int id, const std::vector<int>& tris, const
         for (int k = 0; k < 3; ++k) box.extendBy(mesh.positions[size_t(tri[size_t(k)])]);
         boxes.push_back(box);
         const Vec3 cr = (p[1] - p[0]).cross(p[2] - p[0]);
-        const double area = 0.5 * cr.length();
-        if (!(area > 0) || v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;  // degenerate: carries nothing
-        const Vec3 nt = cr / (2 * area);
+        const double tri_area = 0.5 * cr.length();
+        if (!(tri_area > 0) || v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;  // degenerate: carries nothing
+        const Vec3 nt = cr / (2 * tri_area);
         const Vec3 gt = g_dir - g_dir.dot(nt) * nt;  // tangential gravity, per unit g
-        Film::Tri tr{{v[0], v[1], v[2]}, area, {}};
+        Film::Tri tr{{v[0], v[1], v[2]}, tri_area, {}};
         // ∇φ_k = n × (edge opposite k, counter-clockwise about n) / (2A).
-        for (int k = 0; k < 3; ++k) tr.grad[size_t(k)] = nt.cross(p[(k + 2) % 3] - p[(k + 1) % 3]) / (2 * area);
+        for (int k = 0; k < 3; ++k) tr.grad[size_t(k)] = nt.cross(p[(k + 2) % 3] - p[(k + 1) % 3]) / (2 * tri_area);
         film.tris.push_back(tr);
         const Vec3 centroid = (p[0] + p[1] + p[2]) / 3;
         for (int k = 0; k < 3; ++k) {
-            film.area_m2[size_t(v[k])] += area / 3;
+            area[size_t(v[k])] += tri_area / 3;
             const int i = k, j = (k + 1) % 3, o = (k + 2) % 3;
             const Vec3 mid = 0.5 * (p[i] + p[j]);
             // The dual face from the edge midpoint to the centroid, its normal pointing i → j; the
@@ -201,29 +319,11 @@ void DrainageField::Impl::build_film(int id, const std::vector<int>& tris, const
     for (const Half& hf : halves) {
         if (edges[{hf.a, hf.b}].second != 1) continue;
         const double s = std::max(0.0, hf.gt.dot(hf.nrm)) * 0.5 * hf.len;
-        film.border_m[size_t(hf.a)] += s;
-        film.border_m[size_t(hf.b)] += s;
+        border[size_t(hf.a)] += s;
+        border[size_t(hf.b)] += s;
     }
-    film.outflow_m = film.border_m;
-    std::vector<int> count(n, 0);
-    for (const auto& [key, value] : edges) {
-        film.edges.push_back({key.first, key.second, value.first, where[size_t(key.second)] - where[size_t(key.first)]});
-        film.outflow_m[size_t(value.first > 0 ? key.first : key.second)] += std::abs(value.first);
-        ++count[size_t(key.first)];
-        ++count[size_t(key.second)];
-    }
-    film.first.assign(n + 1, 0);
-    for (size_t i = 0; i < n; ++i) film.first[i + 1] = film.first[i] + count[i];
-    film.incident.resize(size_t(film.first[n]));
-    film.sign.resize(size_t(film.first[n]));
-    std::vector<int> fill(film.first.begin(), film.first.end() - 1);
-    for (size_t e = 0; e < film.edges.size(); ++e) {
-        const auto& ed = film.edges[e];
-        film.incident[size_t(fill[size_t(ed.a)])] = int(e);
-        film.sign[size_t(fill[size_t(ed.a)]++)] = 1;
-        film.incident[size_t(fill[size_t(ed.b)])] = int(e);
-        film.sign[size_t(fill[size_t(ed.b)]++)] = -1;
-    }
+    film.vertex_area_m2 = area;
+    agglomerate(film, area, border, edges, where);
     film.bvh.build(boxes);
 }
 
@@ -255,12 +355,16 @@ void DrainageField::Impl::stage(const Film& film, const std::vector<double>& h, 
     const size_t n = h.size();
     const bool second = params.drainage.order == 2;
     if (second) {
-        // Vertex gradients: the area-weighted mean of the linear interpolant's gradient over the
-        // vertex's triangles (Green–Gauss on the dual cell, which has a third of each area).
+        // Cell gradients: the area-weighted mean of the linear interpolant's gradient over the
+        // cell's share of its triangles (Green–Gauss on the dual cell, a third of each area).
         w.grad.assign(n, Vec3(0, 0, 0));
         for (const Film::Tri& t : film.tris) {
-            const Vec3 g = h[size_t(t.v[0])] * t.grad[0] + h[size_t(t.v[1])] * t.grad[1] + h[size_t(t.v[2])] * t.grad[2];
-            for (int k = 0; k < 3; ++k) w.grad[size_t(t.v[size_t(k)])] += (t.area / 3) * g;
+            const size_t c0 = size_t(film.cell[size_t(t.v[0])]), c1 = size_t(film.cell[size_t(t.v[1])]),
+                         c2 = size_t(film.cell[size_t(t.v[2])]);
+            const Vec3 g = h[c0] * t.grad[0] + h[c1] * t.grad[1] + h[c2] * t.grad[2];
+            w.grad[c0] += (t.area / 3) * g;
+            w.grad[c1] += (t.area / 3) * g;
+            w.grad[c2] += (t.area / 3) * g;
         }
         for (size_t i = 0; i < n; ++i)
             if (film.area_m2[i] > 0) w.grad[i] /= film.area_m2[i];
@@ -270,18 +374,16 @@ void DrainageField::Impl::stage(const Film& film, const std::vector<double>& h, 
     // between h_i and h_j.
     w.flux.resize(film.edges.size());
     w.out.assign(n, 0);
-    for (size_t e = 0; e < film.edges.size(); ++e) {
-        const auto& ed = film.edges[e];
-        const bool forward = ed.w > 0;
-        const size_t i = size_t(forward ? ed.a : ed.b), j = size_t(forward ? ed.b : ed.a);
+    for (size_t k = 0; k < film.edges.size(); ++k) {
+        const auto& ed = film.edges[k];
+        const auto i = size_t(ed.donor), j = size_t(ed.receiver);
         double face = h[i];
         if (second) {
             const double delta = h[j] - h[i];
-            const double upwind = 2 * w.grad[i].dot(forward ? ed.d : -ed.d) - delta;
-            face = h[i] + 0.5 * minmod(upwind, delta);
+            face = h[i] + 0.5 * minmod(2 * w.grad[i].dot(ed.e) - delta, delta);
         }
-        w.flux[e] = std::abs(ed.w) * f(face);
-        w.out[i] += w.flux[e];
+        w.flux[k] = ed.w * f(face);
+        w.out[i] += w.flux[k];
     }
     for (size_t i = 0; i < n; ++i) w.out[i] += film.border_m[i] * f(h[i]);
     // Donor limiter (the positivity step of Zalesak's flux-corrected transport, J. Comput. Phys.
@@ -293,6 +395,15 @@ void DrainageField::Impl::stage(const Film& film, const std::vector<double>& h, 
         const double have = (h[i] - floor) * film.area_m2[i], give = dt * w.out[i];
         if (give > have) w.ratio[i] = give > 0 ? std::max(0.0, have) / give : 0;
     }
+    // Net outflow per cell, faces in a fixed order.
+    std::vector<double>& net = w.net;
+    net.assign(n, 0);
+    for (size_t k = 0; k < film.edges.size(); ++k) {
+        const auto& ed = film.edges[k];
+        const double q = w.ratio[size_t(ed.donor)] * w.flux[k];
+        net[size_t(ed.donor)] += q;
+        net[size_t(ed.receiver)] -= q;
+    }
     out.resize(n);
     for (size_t i = 0; i < n; ++i) {
         if (!(film.area_m2[i] > 0)) {
@@ -300,24 +411,16 @@ void DrainageField::Impl::stage(const Film& film, const std::vector<double>& h, 
             continue;
         }
         const double sink = w.ratio[i] * film.border_m[i] * f(h[i]);
-        double net = sink;
-        for (int k = film.first[i]; k < film.first[i + 1]; ++k) {
-            const auto e = size_t(film.incident[size_t(k)]);
-            const auto& ed = film.edges[e];
-            const size_t donor = size_t(ed.w > 0 ? ed.a : ed.b);
-            net += (donor == i ? 1.0 : -1.0) * w.ratio[donor] * w.flux[e];
-        }
         // The limiter keeps the new value ≥ floor in exact arithmetic; the max() only absorbs
         // the rounding of a cell emptied to the floor.
-        out[i] = std::max(floor, h[i] - dt * net / film.area_m2[i]);
+        out[i] = std::max(floor, h[i] - dt * (net[i] + sink) / film.area_m2[i]);
         drained += dt * sink;
     }
 }
 
-void DrainageField::Impl::step(const Film& film, std::vector<double>& h, Scratch& w, double dt, double& drained,
-                               double& evaporated) const {
+void DrainageField::Impl::step(const Film& film, std::vector<double>& h, Scratch& w, double dt, Cursor& totals) const {
     if (params.drainage.order == 1) {
-        stage(film, h, w.h1, w, dt, drained);
+        stage(film, h, w.h1, w, dt, totals.drained);
         h.swap(w.h1);
     } else {
         // SSP Runge–Kutta 2 (Heun): h¹ = L(h), h² = L(h¹), h ← (h + h²)/2 — a convex combination
@@ -326,23 +429,28 @@ void DrainageField::Impl::step(const Film& film, std::vector<double>& h, Scratch
         stage(film, h, w.h1, w, dt, d1);
         stage(film, w.h1, w.h2, w, dt, d2);
         for (size_t i = 0; i < h.size(); ++i) h[i] = std::max(floor, 0.5 * (h[i] + w.h2[i]));
-        drained += 0.5 * (d1 + d2);
+        totals.drained += 0.5 * (d1 + d2);
     }
     const double thin = evaporation * dt;
-    if (thin > 0)
-        for (size_t i = 0; i < h.size(); ++i) {
+    for (size_t i = 0; i < h.size(); ++i) {
+        if (thin > 0) {
             const double after = std::max(floor, h[i] - thin);
-            evaporated += (h[i] - after) * film.area_m2[i];
+            totals.evaporated += (h[i] - after) * film.area_m2[i];
             h[i] = after;
         }
+        if (h[i] > drip) {
+            totals.dripped += (h[i] - drip) * film.area_m2[i];
+            h[i] = drip;
+        }
+    }
 }
 
 void DrainageField::Impl::check_step(int id, const Cursor& c, double dt) const {
     const double lim = limit(films[size_t(id)], c.h);
     if (dt > lim)
         throw Error("film.thickness: step_s=" + format_shortest(params.drainage.step_s) + ": a step of " +
-                    format_shortest(dt) + " s exceeds the step rule's limit of " + format_shortest(lim) + " s on film " +
-                    std::to_string(id) + " at t = " + format_shortest(c.t) +
+                    format_shortest(dt) + " s exceeds the step rule's limit of " + format_shortest(lim) +
+                    " s on film " + std::to_string(id) + " at t = " + format_shortest(c.t) +
                     " s (dt <= A_i / (f'(h_i) x outflow of cell i)); use a smaller step_s, or 0 for automatic "
                     "steps (cfl x the limit)");
 }
@@ -355,12 +463,12 @@ void DrainageField::Impl::advance(int id, Cursor& c, double t, Scratch& scratch)
         const double dt = fixed > 0 ? fixed : params.drainage.cfl * lim;
         if (!(c.t + dt <= t)) break;  // the next full step passes t (or nothing flows: dt = ∞)
         if (fixed > 0) check_step(id, c, dt);
-        step(film, c.h, scratch, dt, c.drained, c.evaporated);
+        step(film, c.h, scratch, dt, c);
         c.t += dt;
         if (++c.steps > kMaxSteps)
-            throw Error("film.thickness: reaching time_s=" + format_shortest(t) + " takes more than 1e8 steps on film " +
-                        std::to_string(id) + " (at t = " + format_shortest(c.t) +
-                        " s the step rule allows " + format_shortest(lim) +
+            throw Error("film.thickness: reaching time_s=" + format_shortest(t) +
+                        " takes more than 1e8 steps on film " + std::to_string(id) +
+                        " (at t = " + format_shortest(c.t) + " s the step rule allows " + format_shortest(lim) +
                         " s); use a shorter time, a coarser mesh_resolution or a thinner film");
     }
 }
@@ -380,6 +488,7 @@ DrainageField::DrainageField(geometry::TriangleMesh mesh, const ThicknessParams&
     m->floor = d.floor_nm * 1e-9;
     m->F_floor = m->F(m->floor);
     m->evaporation = d.evaporation_nm_s * 1e-9;
+    m->drip = d.drip_nm > 0 ? d.drip_nm * 1e-9 : kInf;
 
     int nf = 0;
     for (int f : me.triangle_film) nf = std::max(nf, f + 1);
@@ -393,16 +502,24 @@ DrainageField::DrainageField(geometry::TriangleMesh mesh, const ThicknessParams&
     m->film_of.assign(me.positions.size(), -1);
     const Vec3 g_dir = -m->params.up;
     for (int f = 0; f < nf; ++f) m->build_film(f, tris[size_t(f)], g_dir, d.unit_m);
+    // The initial state per cell: the area-weighted mean of its vertices' values (the volume is kept).
     m->initial.resize(size_t(nf));
     for (int f = 0; f < nf; ++f) {
         const Film& film = m->films[size_t(f)];
         auto& h = m->initial[size_t(f)];
-        h.resize(film.global.size());
-        for (size_t i = 0; i < h.size(); ++i) {
+        h.assign(film.area_m2.size(), 0);
+        std::vector<double> weight(h.size(), 0);
+        for (size_t i = 0; i < film.global.size(); ++i) {
             const double v = initial_nm[size_t(film.global[i])];
             if (!std::isfinite(v)) throw Error("film.thickness: the initial thickness is not finite");
-            h[i] = std::max(m->floor, v * 1e-9);
-            m->initial_volume += h[i] * film.area_m2[i];
+            const auto c = size_t(film.cell[i]);
+            const double a = film.vertex_area_m2[i] > 0 ? film.vertex_area_m2[i] : 1e-300;
+            h[c] += a * std::max(m->floor, v * 1e-9);
+            weight[c] += a;
+        }
+        for (size_t c = 0; c < h.size(); ++c) {
+            h[c] = weight[c] > 0 ? h[c] / weight[c] : m->floor;
+            m->initial_volume += h[c] * film.area_m2[c];
         }
     }
     m->cursors.resize(size_t(nf));
@@ -414,6 +531,11 @@ DrainageField::~DrainageField() = default;
 const geometry::TriangleMesh& DrainageField::mesh() const { return m->mesh; }
 const ThicknessParams& DrainageField::params() const { return m->params; }
 int DrainageField::film_count() const { return int(m->films.size()); }
+size_t DrainageField::cell_count() const {
+    size_t n = 0;
+    for (const Film& f : m->films) n += f.area_m2.size();
+    return n;
+}
 double DrainageField::initial_volume_m3() const { return m->initial_volume; }
 
 std::shared_ptr<const DrainageState> DrainageField::solve(double t_s) const {
@@ -432,14 +554,14 @@ std::shared_ptr<const DrainageState> DrainageField::solve(double t_s) const {
             Scratch scratch;
             for (int f = r.begin(); f < r.end(); ++f) {
                 Cursor& c = m->cursors[size_t(f)];
-                if (c.t > t_s) c = Cursor{0, m->initial[size_t(f)], 0, 0, 0};  // the sequence restarts
+                if (c.t > t_s) c = Cursor{0, m->initial[size_t(f)], 0, 0, 0, 0};  // the sequence restarts
                 m->advance(f, c, t_s, scratch);
                 Cursor& a = at[size_t(f)];
                 a = c;
                 if (a.t < t_s) {
                     const double dt = t_s - a.t;
                     m->check_step(f, a, dt);
-                    m->step(m->films[size_t(f)], a.h, scratch, dt, a.drained, a.evaporated);
+                    m->step(m->films[size_t(f)], a.h, scratch, dt, a);
                 }
             }
         });
@@ -448,17 +570,21 @@ std::shared_ptr<const DrainageState> DrainageField::solve(double t_s) const {
     for (int f = 0; f < nf; ++f) {
         const Film& film = m->films[size_t(f)];
         const Cursor& a = at[size_t(f)];
-        for (size_t i = 0; i < film.global.size(); ++i) {
+        for (size_t i = 0; i < a.h.size(); ++i) {
             out->volume_m3 += a.h[i] * film.area_m2[i];
             lo = std::min(lo, a.h[i]);
             hi = std::max(hi, a.h[i]);
         }
         out->drained_m3 += a.drained;
         out->evaporated_m3 += a.evaporated;
+        out->dripped_m3 += a.dripped;
         out->steps += a.steps;
     }
     for (size_t v = 0; v < m->mesh.positions.size(); ++v)
-        if (m->local[v] >= 0) out->thickness_nm[v] = at[size_t(m->film_of[v])].h[size_t(m->local[v])] * 1e9;
+        if (m->local[v] >= 0) {
+            const Film& film = m->films[size_t(m->film_of[v])];
+            out->thickness_nm[v] = at[size_t(m->film_of[v])].h[size_t(film.cell[size_t(m->local[v])])] * 1e9;
+        }
     out->min_nm = lo == kInf ? 0 : lo * 1e9;
     out->max_nm = hi * 1e9;
     return out;
@@ -487,8 +613,15 @@ double DrainageField::thickness_nm(int film, const Vec3& p, const DrainageState&
 double DrainageField::step_limit_s(int film, std::span<const double> thickness_nm) const {
     PLATEAU_CHECK(film >= 0 && film < film_count());
     const Film& fm = m->films[size_t(film)];
-    std::vector<double> h(fm.global.size());
-    for (size_t i = 0; i < h.size(); ++i) h[i] = thickness_nm[size_t(fm.global[i])] * 1e-9;
+    // Cell values: the area-weighted means of their vertices' values.
+    std::vector<double> h(fm.area_m2.size(), 0), weight(h.size(), 0);
+    for (size_t i = 0; i < fm.global.size(); ++i) {
+        const auto c = size_t(fm.cell[i]);
+        const double a = fm.vertex_area_m2[i] > 0 ? fm.vertex_area_m2[i] : 1e-300;
+        h[c] += a * thickness_nm[size_t(fm.global[i])] * 1e-9;
+        weight[c] += a;
+    }
+    for (size_t c = 0; c < h.size(); ++c) h[c] = weight[c] > 0 ? h[c] / weight[c] : m->floor;
     return m->limit(fm, h);
 }
 
@@ -511,7 +644,8 @@ std::unique_ptr<DrainageField> make_drainage_field(const geometry::Cluster& c, c
     std::vector<double> initial(mesh.positions.size(), p.drainage.initial_nm);
     if (p.drainage.initial == DrainageParams::Initial::Noise) {
         std::vector<BubbleFrame> frames;
-        for (size_t f = 0; f < c.films().size(); ++f) frames.push_back(bubble_frame(c.film_bubble(int(f)).bounds, p.up));
+        for (size_t f = 0; f < c.films().size(); ++f)
+            frames.push_back(bubble_frame(c.film_bubble(int(f)).bounds, p.up));
         for (size_t v = 0; v < mesh.positions.size(); ++v) {
             const int f = mesh.vertex_film[v];
             initial[v] = field.thickness_nm(f, mesh.positions[v], frames[size_t(f)]);
@@ -523,13 +657,25 @@ std::unique_ptr<DrainageField> make_drainage_field(const geometry::Cluster& c, c
 std::string describe_drainage(const ThicknessParams& p) {
     const DrainageParams& d = p.drainage;
     auto f = format_shortest;
-    std::string s = d.slip_nm > 0 ? "partially mobile interfaces (slip " + f(d.slip_nm) + " nm)" : "immobile interfaces";
+    std::string s =
+        d.slip_nm > 0 ? "partially mobile interfaces (slip " + f(d.slip_nm) + " nm)" : "immobile interfaces";
     s += ", viscosity " + f(d.viscosity_mPa_s) + " mPa s, density " + f(d.density_kg_m3) + " kg/m3, floor " +
          f(d.floor_nm) + " nm";
     if (d.evaporation_nm_s > 0) s += ", evaporation " + f(d.evaporation_nm_s) + " nm/s";
     s += d.initial == DrainageParams::Initial::Noise ? ", initial: the noise field"
-                                                      : ", initial " + f(d.initial_nm) + " nm";
+                                                     : ", initial " + f(d.initial_nm) + " nm";
     return s;
+}
+
+std::string describe_state(const DrainageState& st, double v0) {
+    const auto share = [&](double v) { return v0 > 0 ? 100 * v / v0 : 0.0; };
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "t = %g s, %ld steps, thickness %.1f .. %.1f nm, liquid %.4g of %.4g mm3 (borders took %.1f %%, "
+                  "evaporation %.1f %%, drops %.1f %%)",
+                  st.time_s, st.steps, st.min_nm, st.max_nm, st.volume_m3 * 1e9, v0 * 1e9, share(st.drained_m3),
+                  share(st.evaporated_m3), share(st.dripped_m3));
+    return buf;
 }
 
 }  // namespace plateau::thickness

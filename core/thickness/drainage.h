@@ -19,26 +19,37 @@
 // * Plateau borders are sinks: liquid that reaches a film's edge leaves it (the border
 //   swallows it, nothing comes back). A closed film (a single bubble) keeps all its liquid.
 // * Evaporation thins every point at the rate E until the floor.
+// * Liquid collecting beyond `drip_nm` (20 µm) drips off: the film is no longer thin there (at the
+//   bottom of a closed bubble it becomes a pendant drop, which detaches).
 // * The black film: below h_black disjoining pressure stops the thinning (common black film
 //   ≈ 30 nm, Newton black film ≈ 5 nm). The flux is F(h) − F(h_black) with F = ρ g M(h), so a
 //   film at the floor sends nothing downhill.
 // * Capillary pressure inside the film is left out: for thickness varying by δh over a length
-//   L its flux is σ δh / (ρ g L³) of the gravity flux, 3·10⁻⁶ for δh = 1 µm over 1 mm
-//   (σ = 0.03 N/m); near the borders its effect is the suction the sinks stand for.
+//   L its flux is σ δh / (ρ g L³) of the gravity flux — 3·10⁻³ for δh = 1 µm over 1 mm
+//   (σ = 0.03 N/m), so it smooths only features finer than (σ δh / ρ g)^⅓ ≈ 0.15 mm, about the
+//   mesh spacing of a 1 cm bubble; near the borders its effect is the suction the sinks stand for.
 //
 // Scheme: vertex-centred finite volumes on the median-dual cells of each film's triangle mesh
-// (the cell of vertex i is bounded by segments from edge midpoints to triangle centroids), one
-// flux per mesh edge: the upwind (Godunov, f is increasing) value w_ij f(h_upwind), w_ij the
-// integral of ĝ_t·n over the two dual segments of the edge; explicit Euler in time. The update
-// moves liquid between cells only, so the liquid volume Σ A_i h_i changes exactly by what the
-// borders and evaporation take. **Step rule**: dt ≤ min_i A_i / (f'(h_i) Σ_out w), the sum over
-// the cell's outflowing faces (border faces included). Under it the update is monotone, and
-// because f is convex, f(h) ≤ f'(h)(h − h_black), so no cell drops below the floor and nothing
-// becomes NaN. Steps are `cfl` times the limit, or a fixed `step_s` that is an error where it
-// exceeds the limit. Every film steps on its own, along a sequence of steps that depends only on
-// its initial state; the state at time t is that sequence's last state before t, advanced by one
-// partial step. So the solution at t does not depend on which other times were asked for, and is
-// identical for any thread count (films are solved in parallel, each in a fixed order).
+// (the cell of vertex i, area A_i, is bounded by segments from edge midpoints to triangle
+// centroids), one flux per mesh edge: w_ij f(h_face) from the upwind (donor) cell, w_ij the
+// integral of ĝ_t·n over the edge's two dual segments — the Godunov flux, as f is increasing.
+// `order` 1: h_face = h_donor, explicit Euler. `order` 2 (default): h_face from the limited edge
+// reconstruction h_i + ½ minmod(2 ∇h_i·e_ij − Δ, Δ), Δ = h_j − h_i (MUSCL; vertex gradients by
+// Green–Gauss), which stays between h_i and h_j, and SSP Runge–Kutta 2 in time. Each stage
+// limits a cell's outflow to what it holds above the floor (the positivity step of Zalesak's
+// flux-corrected transport); the scheme moves liquid between cells only, so the volume Σ A_i h_i
+// changes exactly by what the borders and evaporation take.
+//
+// **Step rule**: dt ≤ c · min_i A_i / (f'(h_i) Σ_out w), the sum over the cell's outflowing
+// faces (border faces included), c = 1 for order 1 and ½ for order 2 (MUSCL with minmod is TVD
+// for half the first-order limit; SSP Runge–Kutta keeps it). For order 1 the update is then
+// monotone, and since f is convex, f(h) ≤ f'(h)(h − h_black): no cell drops below the floor even
+// without the limiter. Steps are `cfl` times the limit, or a fixed `step_s`, which is an error
+// where it exceeds the limit. Every film steps on its own, along a sequence of steps that depends
+// only on its initial state; the state at time t is that sequence's last state before t,
+// advanced by one partial step. So the solution at t does not depend on which other times were
+// asked for, and is identical for any thread count (films are solved in parallel, each in a
+// fixed order).
 #pragma once
 
 #include <memory>
@@ -62,6 +73,7 @@ struct DrainageState {
     double volume_m3 = 0;              ///< liquid in the films
     double drained_m3 = 0;             ///< taken by the Plateau borders since t = 0
     double evaporated_m3 = 0;          ///< taken by evaporation since t = 0
+    double dripped_m3 = 0;             ///< dripped off beyond drip_nm since t = 0
     long steps = 0;                    ///< time steps taken, summed over the films
     double min_nm = 0, max_nm = 0;     ///< over the vertices
 };
@@ -82,6 +94,8 @@ public:
     const geometry::TriangleMesh& mesh() const;
     const ThicknessParams& params() const;
     int film_count() const;
+    /// Finite-volume cells over all films (vertices minus those merged into a neighbour's cell).
+    size_t cell_count() const;
     /// Liquid volume at t = 0.
     double initial_volume_m3() const;
 
@@ -111,5 +125,8 @@ std::unique_ptr<DrainageField> make_drainage_field(const geometry::Cluster& clus
 
 /// One line describing a drainage model: interfaces, μ, ρ, floor, evaporation, initial state.
 std::string describe_drainage(const ThicknessParams& params);
+/// One line on a solution: time, steps, thickness range, the liquid left of `initial_volume_m3`
+/// and the shares the borders, evaporation and drops took.
+std::string describe_state(const DrainageState& state, double initial_volume_m3);
 
 }  // namespace plateau::thickness

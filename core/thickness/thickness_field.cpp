@@ -106,6 +106,12 @@ void validate(const ThicknessParams& p, std::string_view what) {
     check_range(what, "slip_nm", d.slip_nm, 0, 1e9);
     check_range(what, "floor_nm", d.floor_nm, 0, 1e5);
     check_range(what, "evaporation_nm_s", d.evaporation_nm_s, 0, 1e6);
+    check_range(what, "drip_nm", d.drip_nm, 0, 1e9);
+    if (d.drip_nm > 0 && d.drip_nm <= d.floor_nm)
+        bad(what, "drip_nm", format_shortest(d.drip_nm),
+            "must be above floor_nm=" + format_shortest(d.floor_nm) + " (or 0: never)");
+    if (d.drip_nm > 0 && d.initial == DrainageParams::Initial::Uniform && d.initial_nm > d.drip_nm)
+        bad(what, "initial_nm", format_shortest(d.initial_nm), "is above drip_nm=" + format_shortest(d.drip_nm));
     positive("unit_m", d.unit_m, 1e3);
     check_range(what, "mesh_resolution", d.mesh_resolution, 0, 256);
     check_range(what, "order", d.order, 1, 2);
@@ -198,34 +204,14 @@ double ThicknessField::thickness_nm(int film_id, const Vec3& p, const BubbleFram
 }
 
 const std::vector<std::string>& thickness_param_keys() {
-    static const std::vector<std::string> keys{"base_nm",
-                                               "amplitude_nm",
-                                               "top_nm",
-                                               "bottom_nm",
-                                               "anisotropy",
-                                               "octaves",
-                                               "lacunarity",
-                                               "gain",
-                                               "warp",
-                                               "frequency",
-                                               "relative",
-                                               "seed",
-                                               "up",
-                                               "model",
-                                               "time_s",
-                                               "initial",
-                                               "initial_nm",
-                                               "viscosity_mPa_s",
-                                               "density_kg_m3",
-                                               "gravity_m_s2",
-                                               "slip_nm",
-                                               "floor_nm",
-                                               "evaporation_nm_s",
-                                               "unit_m",
-                                               "mesh_resolution",
-                                               "order",
-                                               "cfl",
-                                               "step_s"};
+    // The noise field's keys, then the model's and the drainage model's.
+    // clang-format off
+    static const std::vector<std::string> keys{
+        "base_nm", "amplitude_nm", "top_nm", "bottom_nm", "anisotropy", "octaves", "lacunarity", "gain", "warp",
+        "frequency", "relative", "seed", "up", "model", "time_s", "initial", "initial_nm", "viscosity_mPa_s",
+        "density_kg_m3", "gravity_m_s2", "slip_nm", "floor_nm", "evaporation_nm_s", "drip_nm", "unit_m",
+        "mesh_resolution", "order", "cfl", "step_s"};
+    // clang-format on
     return keys;
 }
 
@@ -322,6 +308,8 @@ ThicknessParams parse_thickness_params(std::string_view text, std::string_view w
                 p.drainage.floor_nm = parse_double(value, label);
         } else if (key == "evaporation_nm_s")
             p.drainage.evaporation_nm_s = parse_double(value, label);
+        else if (key == "drip_nm")
+            p.drainage.drip_nm = parse_double(value, label);
         else if (key == "unit_m")
             p.drainage.unit_m = parse_double(value, label);
         else if (key == "mesh_resolution")
@@ -363,9 +351,9 @@ std::string format_drainage_params(const ThicknessParams& p) {
            ",initial=" + (d.initial == DrainageParams::Initial::Noise ? "noise" : "uniform") +
            ",initial_nm=" + f(d.initial_nm) + ",viscosity_mPa_s=" + f(d.viscosity_mPa_s) +
            ",density_kg_m3=" + f(d.density_kg_m3) + ",gravity_m_s2=" + f(d.gravity_m_s2) + ",slip_nm=" + f(d.slip_nm) +
-           ",floor_nm=" + f(d.floor_nm) + ",evaporation_nm_s=" + f(d.evaporation_nm_s) + ",unit_m=" + f(d.unit_m) +
-           ",mesh_resolution=" + std::to_string(d.mesh_resolution) + ",order=" + std::to_string(d.order) +
-           ",cfl=" + f(d.cfl) + ",step_s=" + f(d.step_s);
+           ",floor_nm=" + f(d.floor_nm) + ",evaporation_nm_s=" + f(d.evaporation_nm_s) + ",drip_nm=" + f(d.drip_nm) +
+           ",unit_m=" + f(d.unit_m) + ",mesh_resolution=" + std::to_string(d.mesh_resolution) +
+           ",order=" + std::to_string(d.order) + ",cfl=" + f(d.cfl) + ",step_s=" + f(d.step_s);
 }
 
 }  // namespace plateau::thickness

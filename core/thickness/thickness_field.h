@@ -59,11 +59,14 @@ struct DrainageParams {
     double slip_nm = 0;
     double floor_nm = 30;         ///< black-film thickness where thinning stops (common black film 30, Newton 5)
     double evaporation_nm_s = 0;  ///< uniform thinning rate by evaporation, down to the floor
-    double unit_m = 0.01;         ///< metres per world unit
-    int mesh_resolution = 0;      ///< film tessellation: analytic subdivisions / mesh refinement; 0 = automatic
-    int order = 2;                ///< 1: first-order upwind, Euler; 2: limited MUSCL, SSP Runge–Kutta 2
-    double cfl = 0.9;             ///< the step as a fraction of the step rule's limit, (0, 1]
-    double step_s = 0;            ///< > 0: fixed time step (an error where the step rule forbids it)
+    /// Liquid collecting beyond this thickness drips off (the film is no longer thin there: a
+    /// pendant drop that detaches); 0 = never.
+    double drip_nm = 20000;
+    double unit_m = 0.01;     ///< metres per world unit
+    int mesh_resolution = 0;  ///< film tessellation: analytic subdivisions / mesh refinement; 0 = automatic
+    int order = 2;            ///< 1: first-order upwind, Euler; 2: limited MUSCL, SSP Runge–Kutta 2
+    double cfl = 0.9;         ///< the step as a fraction of the step rule's limit, (0, 1]
+    double step_s = 0;        ///< > 0: fixed time step (an error where the step rule forbids it)
 };
 
 struct ThicknessParams {
@@ -122,7 +125,7 @@ private:
 /// anisotropy, octaves, lacunarity, gain, warp, frequency, relative (0/1/true/false), seed,
 /// up (x, y, z, -x, -y, -z or X:Y:Z); model (noise, drainage), time_s; and the drainage
 /// parameters initial (uniform, noise), initial_nm, viscosity_mPa_s, density_kg_m3, gravity_m_s2,
-/// slip_nm, floor_nm (a number, common = 30 or newton = 5), evaporation_nm_s, unit_m,
+/// slip_nm, floor_nm (a number, common = 30 or newton = 5), evaporation_nm_s, drip_nm, unit_m,
 /// mesh_resolution, order (1, 2), cfl, step_s. Errors name `what`, the key and the value, and list the keys for
 /// an unknown one. The result is validated like the ThicknessField constructor.
 ThicknessParams parse_thickness_params(std::string_view text, std::string_view what, ThicknessParams base = {});

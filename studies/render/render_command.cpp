@@ -17,6 +17,7 @@
 #include "io/ocio.h"
 #include "render/distributed.h"
 #include "render/scene.h"
+#include "thickness/drainage.h"
 
 namespace plateau::cli {
 
@@ -32,8 +33,14 @@ struct RenderOptions {
     int frames = 0;
     std::string rotate_per_frame;
     double drift = 0;
+    double drain_seconds = 0;
     bool overwrite = false;
 };
+
+/// One line on a drainage solution: its time, steps, thickness range and where the liquid went.
+std::string drainage_summary(const render::BuiltScene& b) {
+    return thickness::describe_state(*b.drainage_state, b.drainage->initial_volume_m3());
+}
 
 /// "name.exr" → "name.0007.exr" (4-digit, 1-based frame numbers).
 std::string frame_path(const std::string& path, int frame) {
@@ -107,8 +114,19 @@ int run_render(const RenderOptions& o) {
         throw Error("--frames: '" + std::to_string(o.frames) + "': must be in [0, 100000]");
     if (!std::isfinite(o.drift)) throw Error("--drift: must be a finite number");
     const auto per_frame = parse_rotation_per_frame(o.rotate_per_frame);
-    if (o.frames == 0 && (!o.rotate_per_frame.empty() || o.drift != 0))
-        throw Error("--rotate4d-per-frame and --drift need --frames N");
+    if (o.frames == 0 && (!o.rotate_per_frame.empty() || o.drift != 0 || o.drain_seconds != 0))
+        throw Error("--rotate4d-per-frame, --drift and --drain-seconds need --frames N");
+    const bool drainage = s.thickness.model == thickness::ThicknessModel::Drainage;
+    if (!(o.drain_seconds >= 0 && o.drain_seconds <= 1e10))
+        throw Error("--drain-seconds: '" + format_shortest(o.drain_seconds) + "': must be in [0, 1e10] seconds");
+    if (o.drain_seconds != 0 && !drainage)
+        throw Error(
+            "--drain-seconds: the scene's thickness model is noise, which does not evolve; add --set "
+            "film.thickness.model=drainage");
+    if (o.drift != 0 && drainage)
+        throw Error(
+            "--drift moves the noise pattern; with film.thickness.model=drainage the films drain by "
+            "themselves (--drain-seconds)");
     if (mpi::active() && !mpi::is_root()) s.render.progress = false;
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -121,7 +139,9 @@ int run_render(const RenderOptions& o) {
         const render::RenderResult r = render_distributed(s.camera, built.scene(), *scheme, s.render, &ds);
         if (!mpi::is_root()) return 0;
         const auto t1 = std::chrono::steady_clock::now();
-        const double exposure = render::write_render_outputs(r, s.output, render::render_metadata(s, r));
+        auto meta = render::render_metadata(s, r);
+        if (built.drainage) meta.push_back({"plateau:drainage", drainage_summary(built)});
+        const double exposure = render::write_render_outputs(r, s.output, meta);
         const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
         std::printf("rendered %s: %s, %dx%d, %d spp, scheme %s (%zu nodes), polarisation %s\n", s.name.c_str(),
                     built.cluster->description().c_str(), r.width, r.height, s.render.samples_per_pixel,
@@ -129,6 +149,9 @@ int run_render(const RenderOptions& o) {
         std::printf("  time: scene %.3f s, render %.3f s (%.2f Mrays/s, %lld film hits, %.2f per ray), write %.3f s\n",
                     build_s, r.timings.render_s, r.timings.rays / r.timings.render_s * 1e-6, r.timings.film_hits,
                     double(r.timings.film_hits) / double(r.timings.rays), write_s);
+        if (built.drainage)
+            std::printf("  drainage: %s; mesh %zu vertices, solve %.3f s (in the scene time)\n",
+                        drainage_summary(built).c_str(), built.drainage->mesh().vertex_count(), built.drainage_solve_s);
         if (mpi::active() && mpi::size() > 1)
             std::printf("  MPI: %d ranks, tiles split round-robin; gather %.3f s, %.1f MB from the other ranks\n",
                         mpi::size(), ds.gather_s, ds.bytes / 1e6);
@@ -161,8 +184,16 @@ int run_render(const RenderOptions& o) {
             "rank(s)\n",
             s.name.c_str(), o.frames, todo.size(), o.frames - int(todo.size()),
             o.rotate_per_frame.empty() ? "none" : o.rotate_per_frame.c_str(), o.drift, K);
+    if (mpi::is_root() && drainage)
+        std::printf("  drainage from t = %g s to %g s (%s); mesh %zu vertices\n", s.thickness.time_s,
+                    s.thickness.time_s + o.drain_seconds, thickness::describe_drainage(s.thickness).c_str(),
+                    built.drainage->mesh().vertex_count());
+    // Frame f's drainage time: the sequence spans drain_seconds, first frame at time_s.
+    const auto frame_time = [&](int f) {
+        return s.thickness.time_s + (o.frames > 1 ? o.drain_seconds * f / (o.frames - 1) : 0.0);
+    };
     double render_total = 0, comm_bytes = 0;
-    const auto write_frame = [&](int f, const render::RenderResult& r) {
+    const auto write_frame = [&](int f, const render::RenderResult& r, double scene_s) {
         render::OutputSettings out = s.output;
         out.exr = frame_path(out.exr, f);
         out.png = frame_path(out.png, f);
@@ -171,9 +202,18 @@ int run_render(const RenderOptions& o) {
         meta.push_back({"plateau:frame", f + 1});
         meta.push_back({"plateau:frames", o.frames});
         meta.push_back({"plateau:rotate4d_per_frame", o.rotate_per_frame});
+        if (drainage) meta.push_back({"plateau:time_s", frame_time(f)});
         render::write_render_outputs(r, out, meta);
-        std::printf("  frame %4d/%d: render %.3f s -> %s\n", f + 1, o.frames, r.timings.render_s,
-                    (out.exr.empty() ? out.png : out.exr).c_str());
+        if (drainage && scene_s >= 0)
+            std::printf("  frame %4d/%d: t = %g s, scene %.3f s (drainage solve), render %.3f s -> %s\n", f + 1,
+                        o.frames, frame_time(f), scene_s, r.timings.render_s,
+                        (out.exr.empty() ? out.png : out.exr).c_str());
+        else if (drainage)
+            std::printf("  frame %4d/%d: t = %g s, render %.3f s -> %s\n", f + 1, o.frames, frame_time(f),
+                        r.timings.render_s, (out.exr.empty() ? out.png : out.exr).c_str());
+        else
+            std::printf("  frame %4d/%d: render %.3f s -> %s\n", f + 1, o.frames, r.timings.render_s,
+                        (out.exr.empty() ? out.png : out.exr).c_str());
         std::fflush(stdout);
     };
     render::RenderSettings rs = s.render;
@@ -181,27 +221,31 @@ int run_render(const RenderOptions& o) {
     for (size_t round = 0; round * size_t(K) < todo.size(); ++round) {
         const size_t mine = round * size_t(K) + size_t(me);
         render::RenderResult r;
+        double scene_s = 0;
         if (mine < todo.size()) {
             render::AnimationFrame af;
             af.frame = int(todo[mine]);
             af.rotate4d_per_frame_deg = per_frame;
             af.drift_per_frame = o.drift;
             af.reference = &built;
+            if (drainage) af.time_s = frame_time(af.frame);
+            const auto t1 = std::chrono::steady_clock::now();
             const render::BuiltScene frame_scene = render::build_scene(s, af);
+            scene_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
             r = render::render_image(s.camera, frame_scene.scene(), *scheme, rs);
         }
         if (!mpi::is_root()) {
             if (mine < todo.size()) mpi::send_floats(pack_render(r), 0, 100);
             continue;
         }
-        write_frame(int(todo[mine]), r);
+        write_frame(int(todo[mine]), r, scene_s);
         render_total += r.timings.render_s;
         for (int k = 1; k < K && round * size_t(K) + size_t(k) < todo.size(); ++k) {
             const std::vector<float> data = mpi::recv_floats(k, 100);
             comm_bytes += double(data.size()) * sizeof(float);
             const render::RenderResult other = unpack_render(data, r);
             render_total += other.timings.render_s;
-            write_frame(int(todo[round * size_t(K) + size_t(k)]), other);
+            write_frame(int(todo[round * size_t(K) + size_t(k)]), other, -1);  // built on rank k
         }
     }
     if (mpi::is_root()) {
@@ -233,7 +277,10 @@ void register_render(CLI::App& root, Action& chosen) {
     sub->add_option("--frames", o->frames, "render a sequence of N frames (NAME.0001.exr ...), skipping finished ones");
     sub->add_option("--rotate4d-per-frame", o->rotate_per_frame,
                     "4D rotation added per frame, PLANE:DEG,... (planes xy, xz, xw, yz, yw, zw): the cluster swirls");
-    sub->add_option("--drift", o->drift, "thickness pattern drift per frame, world units downward (drainage)");
+    sub->add_option("--drift", o->drift, "noise thickness pattern drift per frame, world units downward");
+    sub->add_option("--drain-seconds", o->drain_seconds,
+                    "drainage model: seconds of drainage the sequence spans (frame k of N at film.thickness.time_s "
+                    "+ T k/(N-1))");
     sub->add_flag("--overwrite", o->overwrite, "re-render frames whose files exist");
     sub->callback([&chosen, o] { chosen = [o] { return run_render(*o); }; });
 }

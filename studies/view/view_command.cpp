@@ -29,7 +29,8 @@ namespace {
 struct ViewOptions {
     std::string cluster, preset, bodies, scheme = "rgb2", schemes, resolution = "auto", field, size = "1200x700",
                                          camera, fov, screenshot, exported, rotate4d, rotate4d_step = "xw:2",
-                                         exposure = "auto", dE_max, opacity = "0.35", keys, reference = "direct";
+                                         exposure = "auto", dE_max, opacity = "0.35", keys, reference = "direct",
+                                         time_s;
     SchemeOptionText scheme_text;
     bool normal_incidence = false, transparent = false, help_overlay = false, quiet = false;
 };
@@ -175,6 +176,13 @@ int run_view(const ViewOptions& o, const CLI::App* sub) {
     if (!o.rotate4d.empty()) scene.cluster.rotate4d_deg = parse_rotate4d(o.rotate4d, scene.cluster.rotate4d_deg);
     if (!o.field.empty())
         scene.thickness = thickness::parse_thickness_params(o.field, "--thickness-field", scene.thickness);
+    if (!o.time_s.empty()) {
+        if (scene.thickness.model != thickness::ThicknessModel::Drainage)
+            throw Error("--time-s: the noise field does not evolve; add --thickness-field model=drainage");
+        scene.thickness.time_s = parse_double(o.time_s, "--time-s");
+        if (!(scene.thickness.time_s >= 0 && scene.thickness.time_s <= 1e10))
+            throw Error("--time-s: '" + o.time_s + "': must be in [0, 1e10] seconds");
+    }
     const thickness::ThicknessParams& tp = scene.thickness;
     const auto options = parse_scheme_options(st);
 
@@ -227,6 +235,19 @@ int run_view(const ViewOptions& o, const CLI::App* sub) {
             "bubble top %.0f nm, middle %.0f nm, bottom %.0f nm\nnoise \xC2\xB1%.0f nm, %d octaves, seed %llu",
             tp.top_nm, tp.base_nm, tp.bottom_nm, tp.amplitude_nm, tp.octaves, static_cast<unsigned long long>(tp.seed));
         source.field_label = buf;
+        if (tp.model == thickness::ThicknessModel::Drainage) {
+            const auto& d = tp.drainage;
+            std::snprintf(
+                buf, sizeof buf, "drainage t = %s s, %s, floor %s nm\n%s%s", format_shortest(tp.time_s).c_str(),
+                d.slip_nm > 0 ? ("slip " + format_shortest(d.slip_nm) + " nm").c_str() : "immobile",
+                format_shortest(d.floor_nm).c_str(),
+                d.initial == thickness::DrainageParams::Initial::Noise
+                    ? "from the noise field"
+                    : ("from " + format_shortest(d.initial_nm) + " nm").c_str(),
+                d.evaporation_nm_s > 0 ? (", evaporation " + format_shortest(d.evaporation_nm_s) + " nm/s").c_str()
+                                       : "");
+            source.field_label = buf;
+        }
     }
     source.can_rotate4d = polytope;
     source.rotate4d_step =
@@ -338,6 +359,8 @@ void register_view(CLI::App& root, Action& chosen) {
     sub->add_option("--thickness-field", o->field,
                     "thickness field key=value,... (base_nm, amplitude_nm, top_nm, bottom_nm, anisotropy, octaves, "
                     "lacunarity, gain, warp, frequency, relative, seed, up)");
+    sub->add_option("--time-s", o->time_s,
+                    "drainage model: the time in seconds the films have drained (film.thickness.time_s)");
     sub->add_flag("--normal-incidence", o->normal_incidence, "colour every vertex at normal incidence (0 deg)");
     sub->add_option("--screenshot", o->screenshot, "render offscreen, write this PNG and exit");
     sub->add_option("--size", o->size, "window / screenshot size WIDTHxHEIGHT")->capture_default_str();

@@ -153,7 +153,7 @@ TEST(Drainage, BorderTakesWhatTheFilmLoses) {
     const auto s = field->solve(20000);
     EXPECT_GT(s->drained_m3, 0.5 * field->initial_volume_m3());
     EXPECT_GT(s->evaporated_m3, 0);
-    EXPECT_NEAR(field->initial_volume_m3() - s->volume_m3 - s->drained_m3 - s->evaporated_m3, 0,
+    EXPECT_NEAR(field->initial_volume_m3() - s->volume_m3 - s->drained_m3 - s->evaporated_m3 - s->dripped_m3, 0,
                 1e-12 * field->initial_volume_m3());
     p.drainage.evaporation_nm_s = 0;
     const double K = flux_K(p), t = 40000, Hm = H * 1e-3;
@@ -171,7 +171,9 @@ TEST(Drainage, ClosedFilmConservesItsLiquid) {
         p.drainage.unit_m = 0.01;
         p.drainage.mesh_resolution = 16;
         p.drainage.initial = initial;
+        p.drainage.drip_nm = 0;  // no drops either: nothing leaves the film
         const auto field = make_drainage_field(*bubble, p);
+        EXPECT_LT(field->cell_count(), field->mesh().vertex_count());  // the polar slivers are merged
         const double v0 = field->initial_volume_m3();
         for (double t : {100.0, 3000.0, 30000.0}) {
             const auto s = field->solve(t);
@@ -190,6 +192,23 @@ TEST(Drainage, ClosedFilmConservesItsLiquid) {
         EXPECT_LT(top, 0.5 * p.drainage.initial_nm);
         EXPECT_GT(bottom, 2 * p.drainage.initial_nm);
     }
+}
+
+// Beyond drip_nm the liquid drips off, and the balance still closes: what the film lost is what
+// dripped (a closed bubble has no border).
+TEST(Drainage, DripsBeyondTheDripThicknessAndKeepsTheBalance) {
+    const auto bubble = geometry::make_cluster("bubble", {});
+    ThicknessParams p = drainage_params();
+    p.drainage.unit_m = 0.01;
+    p.drainage.mesh_resolution = 16;
+    p.drainage.slip_nm = 10000;
+    p.drainage.drip_nm = 3000;
+    const auto field = make_drainage_field(*bubble, p);
+    const auto s = field->solve(600);
+    EXPECT_GT(s->dripped_m3, 0.01 * field->initial_volume_m3());
+    EXPECT_LE(s->max_nm, 3000 * (1 + 1e-12));
+    EXPECT_EQ(s->drained_m3, 0);
+    EXPECT_NEAR(field->initial_volume_m3() - s->volume_m3 - s->dripped_m3, 0, 1e-12 * field->initial_volume_m3());
 }
 
 // The black film (Exerowa & Kruglyakov, "Foam and Foam Films", 1998: common black films ≈ 30 nm,

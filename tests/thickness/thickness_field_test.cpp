@@ -173,7 +173,9 @@ TEST(ThicknessField, ParsesKeyValueTextAndRoundTrips) {
 TEST(ThicknessField, BadTextNamesTheKey) {
     EXPECT_EQ(error_of([] { parse_thickness_params("bse_nm=3", "--thickness-field"); }),
               "--thickness-field: unknown key 'bse_nm' (keys: base_nm, amplitude_nm, top_nm, bottom_nm, anisotropy, "
-              "octaves, lacunarity, gain, warp, frequency, relative, seed, up)");
+              "octaves, lacunarity, gain, warp, frequency, relative, seed, up, model, time_s, initial, initial_nm, "
+              "viscosity_mPa_s, density_kg_m3, gravity_m_s2, slip_nm, floor_nm, evaporation_nm_s, drip_nm, unit_m, "
+              "mesh_resolution, order, cfl, step_s)");
     EXPECT_EQ(error_of([] { parse_thickness_params("base_nm", "--thickness-field"); }),
               "--thickness-field: 'base_nm': expected key=value (keys: base_nm, amplitude_nm, ...)");
     EXPECT_EQ(error_of([] { parse_thickness_params("base_nm=abc", "--thickness-field"); }),
