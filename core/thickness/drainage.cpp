@@ -26,8 +26,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr long kMaxSteps = 100'000'000;
-/// Cells whose geometric step limit is below this fraction of their film's median are merged.
-constexpr double kMergeBelow = 0.25;
+/// Cells whose geometric step limit is below this fraction of their film's median are merged, up
+/// to a box diagonal of kMergeReach times the side of the film's median dual cell.
+constexpr double kMergeBelow = 0.5, kMergeReach = 3;
 
 /// One film: its finite-volume cells (median-dual cells of its vertices, the thinnest merged
 /// with neighbours), their fluxes and border sinks, in SI units.
@@ -43,7 +44,8 @@ struct Film {
     struct Edge {
         int donor = 0, receiver = 0;
         double w = 0;  ///< ∫ ĝ_t·n over the dual faces between them, n from donor to receiver (metres, ≥ 0)
-        Vec3 e;        ///< centroid of receiver − centroid of donor (metres)
+        Vec3 e;        ///< centroid of receiver − centroid of donor; coarse: face midpoint − donor centroid (m)
+        bool coarse = false;  ///< a face of a merged cell
     };
     std::vector<Edge> edges;
     /// Per non-degenerate triangle: local vertices, area and the gradients of its three linear
@@ -141,9 +143,10 @@ namespace {
 
 /// Cells from the vertices' dual cells. A cell far thinner across the flow than its film's
 /// typical cell (the slivers at the poles of a ring tessellation, the centre of a fan) would set
-/// the step of the whole film: a cell whose geometric step limit A / Σ_out w is below a quarter
-/// of the film's median is merged with the neighbour it exchanges most with, up to 64 vertices
-/// per cell (agglomeration, as agglomerated finite-volume methods coarsen a mesh). The merged
+/// the step of the whole film: a cell whose geometric step limit A / Σ_out w is below half the
+/// film's median is merged with the neighbour it exchanges most with, as long as the merged cell
+/// stays about the size of a typical one (agglomeration, as agglomerated finite-volume methods
+/// coarsen a mesh). Cells on the border are kept: the border's outflow is read off them. A merged
 /// cell is one finite volume; fluxes between cells are the sums over the dual faces between them,
 /// so conservation and the step rule hold as before. Deterministic: vertices are visited in order
 /// of their limit, ties by index.
@@ -155,6 +158,10 @@ void agglomerate(Film& film, const std::vector<double>& area, const std::vector<
         adj[size_t(key.first)].push_back({key.second, value.first});
         adj[size_t(key.second)].push_back({key.first, -value.first});
     }
+    // Cells at the film's edge stay as they are: the border's outflow is read off them.
+    std::vector<char> on_border(n, 0);
+    for (const auto& [key, value] : edges)
+        if (value.second == 1) on_border[size_t(key.first)] = on_border[size_t(key.second)] = 1;
     std::vector<double> limit(n, kInf);
     for (size_t i = 0; i < n; ++i) {
         double out = border[i];
@@ -167,22 +174,31 @@ void agglomerate(Film& film, const std::vector<double>& area, const std::vector<
     std::vector<int> root(n);
     for (size_t i = 0; i < n; ++i) root[i] = int(i);
     std::vector<std::vector<int>> members(n);
-    for (size_t i = 0; i < n; ++i) members[i] = {int(i)};
+    std::vector<geometry::Box3> box(n);
+    for (size_t i = 0; i < n; ++i) {
+        members[i] = {int(i)};
+        box[i].extendBy(where[i]);
+    }
     if (!finite.empty()) {
         std::nth_element(finite.begin(), finite.begin() + long(finite.size() / 2), finite.end());
         const double threshold = kMergeBelow * finite[finite.size() / 2];
+        // A merged cell stays about as large as a typical one (its box diagonal within three times
+        // the side of the median dual cell), so merging widens slivers but does not coarsen the film.
+        std::vector<double> areas(area);
+        std::nth_element(areas.begin(), areas.begin() + long(n / 2), areas.end());
+        const double reach = kMergeReach * std::sqrt(areas[n / 2]);
         std::vector<int> order(n);
         for (size_t i = 0; i < n; ++i) order[i] = int(i);
         std::sort(order.begin(), order.end(), [&](int a, int b) {
             return limit[size_t(a)] < limit[size_t(b)] || (limit[size_t(a)] == limit[size_t(b)] && a < b);
         });
-        std::map<int, std::pair<double, double>> around;  // neighbouring cell → (net w out, Σ |w|)
+        std::map<int, std::pair<double, double>> around;  // neighbouring cell → (Σ outflowing w, Σ |w|)
         for (int v : order) {
             if (!(limit[size_t(v)] < threshold)) break;
+            if (on_border[size_t(v)]) continue;
             while (true) {
                 const int c = root[size_t(v)];
                 const auto& mem = members[size_t(c)];
-                if (mem.size() >= 64) break;
                 around.clear();
                 double a = 0, out = 0;
                 for (int u : mem) {
@@ -191,19 +207,24 @@ void agglomerate(Film& film, const std::vector<double>& area, const std::vector<
                     for (const auto& [j, w] : adj[size_t(u)]) {
                         const int d = root[size_t(j)];
                         if (d == c) continue;
-                        auto& x = around[d];
-                        x.first += w;
+                        auto& x = around[d];  // (outflow, exchange) with cell d
+                        x.first += std::max(0.0, w);
                         x.second += std::abs(w);
                     }
                 }
                 int best = -1;
                 double strength = 0;
                 for (const auto& [d, x] : around) {
-                    out += std::max(0.0, x.first);
-                    if (x.second > strength) best = d, strength = x.second;
+                    out += x.first;
+                    if (on_border[size_t(d)] || !(x.second > strength)) continue;
+                    geometry::Box3 both = box[size_t(c)];
+                    both.extendBy(box[size_t(d)]);
+                    if (both.size().length() > reach) continue;
+                    best = d, strength = x.second;
                 }
                 if (best < 0 || !(a < threshold * out)) break;
                 const int keep = std::min(c, best), gone = std::max(c, best);
+                box[size_t(keep)].extendBy(box[size_t(gone)]);
                 for (int u : members[size_t(gone)]) root[size_t(u)] = keep;
                 members[size_t(keep)].insert(members[size_t(keep)].end(), members[size_t(gone)].begin(),
                                              members[size_t(gone)].end());
@@ -233,21 +254,25 @@ void agglomerate(Film& film, const std::vector<double>& area, const std::vector<
         centroid[c] = film.area_m2[c] > 0 ? centroid[c] / film.area_m2[c] : Vec3(0, 0, 0);
     for (size_t i = 0; i < n; ++i)
         if (!(film.area_m2[size_t(film.cell[i])] > 0)) centroid[size_t(film.cell[i])] = where[i];
-    std::map<std::pair<int, int>, double> faces;
-    for (const auto& [key, value] : edges) {
-        const int a = film.cell[size_t(key.first)], b = film.cell[size_t(key.second)];
-        if (a == b) continue;
-        faces[{std::min(a, b), std::max(a, b)}] += a < b ? value.first : -value.first;
-    }
+    // Faces between cells: the dual faces of the mesh edges between them. Between two vertex
+    // cells a face is that edge's (e = the centroid difference); a merged cell keeps one face per
+    // mesh edge, so that liquid passing it enters upstream and leaves downstream each with its
+    // own upwind value, with e from the donor's centroid to the edge's midpoint.
+    std::vector<int> size(size_t(cells), 0);
+    for (size_t i = 0; i < n; ++i) ++size[size_t(film.cell[i])];
     film.outflow_m = film.border_m;
-    for (const auto& [key, w] : faces) {
+    for (const auto& [key, value] : edges) {
+        int a = key.first, b = key.second;
+        double w = value.first;
         if (w == 0) continue;
-        const Vec3 d = centroid[size_t(key.second)] - centroid[size_t(key.first)];
-        if (w > 0)
-            film.edges.push_back({key.first, key.second, w, d});
-        else
-            film.edges.push_back({key.second, key.first, -w, -d});
-        film.outflow_m[size_t(film.edges.back().donor)] += film.edges.back().w;
+        if (w < 0) std::swap(a, b), w = -w;
+        const int ca = film.cell[size_t(a)], cb = film.cell[size_t(b)];
+        if (ca == cb) continue;
+        const bool coarse = size[size_t(ca)] > 1 || size[size_t(cb)] > 1;
+        const Vec3 e = coarse ? 0.5 * (where[size_t(a)] + where[size_t(b)]) - centroid[size_t(ca)]
+                              : centroid[size_t(cb)] - centroid[size_t(ca)];
+        film.edges.push_back({ca, cb, w, e, coarse});
+        film.outflow_m[size_t(ca)] += w;
     }
 }
 
@@ -378,7 +403,11 @@ void DrainageField::Impl::stage(const Film& film, const std::vector<double>& h, 
         const auto& ed = film.edges[k];
         const auto i = size_t(ed.donor), j = size_t(ed.receiver);
         double face = h[i];
-        if (second) {
+        if (second && ed.coarse) {
+            // Linear extrapolation from the merged cell's centroid to the face, clamped between
+            // the two cells' values.
+            face = std::clamp(h[i] + w.grad[i].dot(ed.e), std::min(h[i], h[j]), std::max(h[i], h[j]));
+        } else if (second) {
             const double delta = h[j] - h[i];
             face = h[i] + 0.5 * minmod(2 * w.grad[i].dot(ed.e) - delta, delta);
         }

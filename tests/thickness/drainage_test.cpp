@@ -6,6 +6,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "common/error.h"
@@ -191,6 +192,33 @@ TEST(Drainage, ClosedFilmConservesItsLiquid) {
         }
         EXPECT_LT(top, 0.5 * p.drainage.initial_nm);
         EXPECT_GT(bottom, 2 * p.drainage.initial_nm);
+    }
+}
+
+// A sphere drained from a uniform thickness stays symmetric about the vertical: the thickness
+// depends only on the height. The tessellation is not symmetric (its ring poles lie on the
+// horizontal x axis, where slivers are merged into larger cells), so this checks that merged
+// cells and the reconstruction around them do not distort the solution.
+TEST(Drainage, UniformSphereStaysSymmetricAboutTheVertical) {
+    const auto bubble = geometry::make_cluster("bubble", {});
+    ThicknessParams p = drainage_params();
+    p.drainage.unit_m = 0.01;
+    p.drainage.slip_nm = 20000;
+    p.drainage.mesh_resolution = 32;
+    const auto field = make_drainage_field(*bubble, p);
+    EXPECT_LT(field->cell_count(), field->mesh().vertex_count());
+    const auto s = field->solve(300);
+    for (double y : {0.6, 0.3, 0.0, -0.3, -0.6}) {
+        double lo = 1e300, hi = 0;
+        for (int k = 0; k < 72; ++k) {
+            const double a = k * std::numbers::pi / 36, r = std::sqrt(1 - y * y);
+            const double h = field->thickness_nm(0, {r * std::cos(a), y, r * std::sin(a)}, *s);
+            lo = std::min(lo, h);
+            hi = std::max(hi, h);
+        }
+        // Within 2 %, and 5 % at the height of the merged cells (their faces are reconstructed
+        // less accurately than a vertex cell's).
+        EXPECT_LT(hi / lo - 1, y == 0 ? 0.05 : 0.02) << "height " << y << ": " << lo << " .. " << hi << " nm";
     }
 }
 
