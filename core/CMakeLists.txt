@@ -97,6 +97,7 @@ add_library(plateau_core SHARED
   geometry/mesh_formats.cpp
   geometry/cluster_factory.cpp
   thickness/thickness_field.cpp
+  thickness/drainage.cpp
   ${_cie_cpp}
 )
 target_include_directories(plateau_core PUBLIC
