@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "common/statistics.h"
 #include "common/error.h"
 #include "common/parse.h"
 #include "spectral/study.h"
@@ -25,12 +26,8 @@ std::string fmt(const char* f, double v) {
     return b;
 }
 
-double percentile_of(std::vector<double> v, double q) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    const size_t rank = static_cast<size_t>(std::ceil(q / 100.0 * static_cast<double>(v.size())));
-    return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
-}
+/// The q-th percentile (q in percent) by the program's one definition (common/statistics.h).
+double percentile_of(std::vector<double> v, double q) { return select_percentile(std::span<double>(v), q / 100.0); }
 
 /// The N sequence of the fixed-family scan: every N to 64, every 2nd to 128, every 4th beyond.
 int next_n(int n) { return n < 64 ? n + 1 : n < 128 ? n + 2 : n + 4; }
@@ -366,7 +363,7 @@ ValidationResult validate_designed_set(const std::string& spec_text, double targ
         for (const auto& s : r.schemes) {
             std::vector<double> e;
             for (const auto& p : s.points) e.push_back(p.dE00_R);
-            res.rows.push_back({label, s.name, s.dE00_R.all.max, percentile_of(e, 99), s.dE00_R.all.max_at_nm, 0.0});
+            res.rows.push_back({label, s.name, s.dE00_R.all.max, percentile_of(e, 99), s.dE00_R.all.max_at, 0.0});
         }
         note("  " + label + ": " + schemes.front() + " max " + fmt("%.3g", res.rows[res.rows.size() - 4].max_dE00));
     }
