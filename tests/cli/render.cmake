@@ -54,7 +54,7 @@ plateau_cli_test(study_images_bad_shortcut EXIT 2
 # Sequences: names, resume (finished frames are skipped), bad options.
 plateau_cli_test(render_frames EXIT 0 STDOUT "sequence hypercube: 3 frames \\(3 to render" EXISTS hypercube.0001.png hypercube.0003.png
   NOT_EXISTS hypercube.0004.png ARGS render --preset hypercube --size 40x24 --quiet --frames 3 --rotate4d-per-frame xw:1 --set output.exr=)
-plateau_cli_test(render_frames_need_frames EXIT 2 STDERR "--rotate4d-per-frame and --drift need --frames N"
+plateau_cli_test(render_frames_need_frames EXIT 2 STDERR "--rotate4d-per-frame, --drift and --drain-seconds need --frames N"
   ARGS render --preset hypercube --rotate4d-per-frame xw:1)
 plateau_cli_test(render_frames_bad_plane EXIT 2 STDERR "--rotate4d-per-frame: 'xq': unknown plane"
   ARGS render --preset hypercube --frames 2 --rotate4d-per-frame xq:1)
