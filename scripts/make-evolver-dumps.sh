@@ -5,8 +5,12 @@
 #
 #   data/evolver/cluster5.dmp     five bubbles of unequal volume (cluster5.fe, cluster5.cmd)
 #   data/evolver/cubeframe.dmp    the film on a cube wire frame (cubeframe.fe, cubeframe.cmd)
+#   data/evolver/catenoid.dmp     a catenoid between two rings (Evolver's cat.fe, catenoid.cmd)
 #   tests/data/evolver/*.dmp      small dumps of Evolver's example datafiles and of Plateau's
 #                                 test datafiles
+#   tests/data/evolver/examples.evolver.txt
+#                                 Evolver's figures for every example datafile of evolver-doc
+#                                 as loaded (its READ section removed: Plateau does not run it)
 #
 # Each NAME.evolver.txt holds what Evolver printed (the lines after "# ..."). Usage, from the
 # repository root:  scripts/make-evolver-dumps.sh [EVOLVER]   (default evolver-nox-d; Debian's
@@ -73,3 +77,28 @@ case_ "$T" tetra_minus "$T/tetra_minus.fe" ""
 D=$ROOT/data/evolver
 run "$D" cluster5 "$D/cluster5.fe" "$D/cluster5.cmd"
 run "$D" cubeframe "$D/cubeframe.fe" "$D/cubeframe.cmd"
+run "$D" catenoid "$D/cat.fe" "$D/catenoid.cmd"
+
+# Every example datafile as Evolver loads it, before any command: its READ section removed (it
+# may change the surface, e.g. addload_example.fe loads eight more copies; Plateau does not run
+# it). crystal.fe asks for "octa.wlf", shipped as OCTA.WLF. One line per figure, prefixed with
+# the datafile's name; "NAME error ..." when Evolver refuses the file.
+out=$T/examples.evolver.txt
+{
+  echo "# Surface Evolver $VERSION: each $EXAMPLES/NAME.fe without its READ section,"
+  echo "# $(basename "$EVOLVER") -x -f report.cmd NAME.fe, before any command"
+} >"$out"
+for fe in "$EXAMPLES"/*.fe; do
+  name=$(basename "$fe" .fe)
+  tmp=$(mktemp -d)
+  sed '/^[[:space:]]*[Rr][Ee][Aa][Dd]\>/,$d' "$fe" >"$tmp/$name.fe"
+  cp "$EXAMPLES/OCTA.WLF" "$tmp/octa.wlf"
+  report /dev/null | grep -v '^dump' >"$tmp/report.cmd"
+  if (cd "$tmp" && "$EVOLVER" -x -f report.cmd "$name.fe" </dev/null >log.txt 2>&1) && grep -q '^@@ counts' "$tmp/log.txt"; then
+    sed -n "s/^@@ /$name /p" "$tmp/log.txt" >>"$out"
+  else
+    echo "$name error $(grep -m1 'ERROR' "$tmp/log.txt")" >>"$out"
+  fi
+  rm -rf "$tmp"
+done
+echo "wrote $out"

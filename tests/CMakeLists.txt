@@ -19,6 +19,12 @@ plateau_add_test_suite(test_vertex_colours render/vertex_colours_test.cpp)
 plateau_add_test_suite(test_render render/environment_test.cpp render/ray_tracer_test.cpp render/renderer_test.cpp render/animation_test.cpp)
 plateau_add_test_suite(test_geometry geometry/polytope_test.cpp geometry/intersect_test.cpp geometry/bubbles_test.cpp
   geometry/mesh_test.cpp geometry/symmetry_test.cpp geometry/evolver_test.cpp geometry/mesh_formats_test.cpp)
+# Surface Evolver's example datafiles (Debian's evolver-doc, which the set-up installs): every
+# one is read, or refused with one line (geometry/evolver_test.cpp).
+find_path(PLATEAU_EVOLVER_EXAMPLES cube.fe PATHS /usr/share/doc/evolver/examples /usr/share/doc/evolver/fe NO_DEFAULT_PATH)
+if(PLATEAU_EVOLVER_EXAMPLES)
+  target_compile_definitions(test_geometry PRIVATE PLATEAU_EVOLVER_EXAMPLES="${PLATEAU_EVOLVER_EXAMPLES}")
+endif()
 plateau_add_test_suite(test_thickness thickness/thickness_field_test.cpp)
 
 # Command-line behaviour of the `plateau` program (exit codes, error lines, outputs).

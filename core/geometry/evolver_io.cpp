@@ -948,6 +948,7 @@ private:
             }
             const std::string& w = first.text;
             if (block == "boundary" && boundary_line(l)) continue;
+            if (block == "constraint" && w == "content") m_content_decl = true;
             if (!block.empty() && block_word(block, w)) continue;
             if (!block.empty() && (m_params.count(w) || w == "pi") &&
                 (block == "metric" || block == "view_matrix" || block == "view_transforms" ||
@@ -1094,6 +1095,12 @@ private:
             for (const auto& t : l.toks)
                 if (t.kind == Tok::Ident && t.text == "content") m_content_decl = true;
             block = "constraint";
+            return;
+        }
+        if (w == "wulff") {
+            note_once(
+                "the file declares a WULFF crystalline integrand: Evolver's area is then the crystalline "
+                "energy; Plateau's is the geometric area");
             return;
         }
         if (w == "metric" || w == "conformal_metric" || w == "klein_metric") {
@@ -1589,6 +1596,10 @@ private:
                 facts.notes.push_back(
                     "the file declares CONTENT integrals: Evolver adds them to the volumes of the bodies their "
                     "edges bound; Plateau's volumes are those enclosed by the faces alone");
+        if (std::any_of(facts.bodies.begin(), facts.bodies.end(), [](const EvolverBody& b) { return b.volconst != 0; }))
+            facts.notes.push_back(
+                "bodies with a VOLCONST: Evolver adds it to their volumes (it stands for what the faces do not "
+                "enclose); Plateau's volumes are those enclosed by the faces alone");
         if (zero_tension)
             facts.notes.push_back(std::to_string(zero_tension) +
                                   " faces have tension 0 (Evolver uses them to close volumes; Plateau renders them)");

@@ -35,6 +35,7 @@ struct ClusterSettings {
     std::array<double, 6> rotate4d_deg{};          ///< xy, xz, xw, yz, yw, zw
     std::array<double, 4> quaternion{1, 0, 0, 0};  ///< left multiplication after rotate4d
     char up = 'y';                                 ///< files: the file's axis that points up ('x', 'y', 'z')
+    std::string fit;                               ///< "unit", "none" or "" (named clusters unit, files none)
     std::string evolve;             ///< a Surface Evolver datafile: commands Evolver runs first ("" = none)
     double evolve_timeout_s = 600;  ///< seconds before that Evolver run fails
 };
@@ -64,7 +65,7 @@ SceneSettings parse_scene(const std::string& json_text, const std::string& filen
                           const std::vector<std::string>& overrides);
 /// Reads and parses a scene file.
 SceneSettings load_scene_file(const std::string& path, const std::vector<std::string>& overrides);
-/// A built-in preset: 120cell, hypercube, 5cell, double-bubble, evolver.
+/// A built-in preset: 120cell, hypercube, 5cell, double-bubble, evolver, evolver-cluster, evolver-frame.
 SceneSettings load_preset(const std::string& name, const std::vector<std::string>& overrides);
 std::vector<std::string> preset_names();
 /// Exactly one of a scene file and a preset name (the `SCENE` / `--preset` arguments of the

@@ -88,6 +88,8 @@ geometry::ClusterOptions cluster_options(const ClusterSettings& c) {
     co.bodies_path = c.bodies;
     co.evolve = c.evolve;
     co.up = c.up;
+    if (c.fit == "unit") co.fit = geometry::Placement::Fit::Unit;
+    if (c.fit == "none") co.fit = geometry::Placement::Fit::None;
     co.evolve_timeout_s = c.evolve_timeout_s;
     return co;
 }

@@ -57,6 +57,7 @@ void parse_cluster(JsonObject o, ClusterSettings& c, const std::string& base_dir
         c.spec = resolve_path(c.spec, base_dir);
     }
     c.up = o.get_choice("up", std::string(1, c.up), {"x", "y", "z"})[0];
+    if (o.has("fit")) c.fit = o.get_choice("fit", "unit", {"unit", "none"});
     if (c.up != 'y' && geometry::is_named_cluster(c.spec))
         o.fail("up", "applies only to a cluster file (named clusters are y-up)");
     c.evolve = o.get_string("evolve", c.evolve);

@@ -1,7 +1,7 @@
 # plateau render / study images: presets, scene files, and every kind of bad scene.
 set(_scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 
-foreach(preset 120cell hypercube 5cell double-bubble evolver)
+foreach(preset 120cell hypercube 5cell double-bubble evolver evolver-cluster evolver-frame)
   plateau_cli_test(render_preset_${preset} EXIT 0 STDOUT "rendered ${preset}.*wrote EXR.*wrote PNG"
     EXISTS ${preset}.exr ${preset}.png
     ARGS render --preset ${preset} --size 64x36 --quiet)
@@ -10,7 +10,7 @@ plateau_cli_test(render_scene_file EXIT 0 STDOUT "wrote OCIO config" EXISTS out/
   ARGS render ${_scenes}/tiny.json --out out)
 plateau_cli_test(render_set_override EXIT 0 STDOUT "scheme rgb2 \\(6 nodes\\)" EXISTS tiny.png
   ARGS render ${_scenes}/tiny.json --set render.scheme=rgb2 --set camera.width=32)
-plateau_cli_test(render_list_presets EXIT 0 STDOUT "120cell\n5cell\ndouble-bubble\nevolver\nhypercube" ARGS render --list-presets)
+plateau_cli_test(render_list_presets EXIT 0 STDOUT "120cell\n5cell\ndouble-bubble\nevolver\nevolver-cluster\nevolver-frame\nhypercube" ARGS render --list-presets)
 
 foreach(bad
     "bad_json|bad_json.json:2:28: invalid JSON"

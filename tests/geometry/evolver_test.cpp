@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 #include "common/error.h"
@@ -408,4 +409,124 @@ TEST(EvolverFile, FactoryReadsEvolverFilesByExtension) {
     const auto up = make_cluster(kTests + "cat_open.dmp", z);
     EXPECT_NEAR(up->bounds().max.y, 0.55, 1e-12);
     EXPECT_NEAR(up->bounds().min.y, -0.55, 1e-12);
+}
+
+// Every example datafile of Surface Evolver 2.70 (Debian's evolver-doc) as a user would try it:
+// it loads and agrees with what Evolver itself reports for it right after loading, or it is
+// refused with one line naming the file, the line and the keyword Plateau does not support.
+// Independent reference: examples.evolver.txt, Evolver's own total_area, facet and body counts
+// and body volumes for each datafile without its READ section (which Plateau does not run),
+// printed with 17 digits by scripts/make-evolver-dumps.sh.
+namespace {
+
+struct Example {
+    const char* name;
+    const char* refused;  ///< the error after "NAME.fe:", or nullptr: the file loads
+    /// Loads: how Evolver's volumes are comparable. "closed": every body is enclosed by its faces
+    /// (volumes to 1e-9); otherwise the note that says why Plateau's volume is not Evolver's.
+    const char* volumes = "closed";
+    /// Loads: the note that says why Evolver's total_area is not the films' area (nullptr: it is).
+    const char* area_note = nullptr;
+};
+
+const Example kExamples[] = {
+    {"100grain", "7: the string model (STRING) is not supported"},
+    {"addload_example", nullptr},
+    {"cat", nullptr},
+    {"catbody", nullptr, "VOLCONST"},
+    {"catman", nullptr},
+    {"column", nullptr, "CONTENT integrals"},
+    {"crystal", nullptr, "closed", "WULFF crystalline integrand"},
+    {"cube", nullptr},
+    {"knotty", "8: the string model (STRING) is not supported"},
+    {"metric", "8: a space of dimension other than 3 (SPACE_DIMENSION 2) is not supported"},
+    {"mound", nullptr},
+    {"mylarcube", nullptr},
+    {"octa", nullptr},
+    {"phelanc", "32: the torus model (TORUS_FILLED) is not supported"},
+    {"popstr", "4: the string model (STRING) is not supported"},
+    {"qmound", nullptr},
+    {"quad", nullptr},
+    {"quadm", nullptr},
+    {"relaxed", "4: a space of dimension other than 3 (SPACE_DIMENSION 5) is not supported"},
+    {"simplex3", "7: a space of dimension other than 3 (SPACE_DIMENSION 4) is not supported"},
+    {"slidestr", "17: the string model (STRING) is not supported"},
+    {"sphere", nullptr, "CONTENT integrals"},
+    {"symtest", "7: a symmetry group (SYMMETRY_GROUP) is not supported"},
+    {"tankex", nullptr, "CONTENT integrals"},
+    {"twointor", "5: the torus model (TORUS_FILLED) is not supported"},
+};
+
+/// examples.evolver.txt: "NAME key values..." lines, grouped by NAME.
+std::map<std::string, Figures> example_figures() {
+    std::ifstream in(kTests + "examples.evolver.txt");
+    EXPECT_TRUE(in);
+    std::map<std::string, std::string> text;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        const size_t sp = line.find(' ');
+        text[line.substr(0, sp)] += line.substr(sp + 1) + "\n";
+    }
+    std::map<std::string, Figures> out;
+    for (const auto& [name, t] : text) {
+        const fs::path tmp = fs::temp_directory_path() / ("plateau_figures_" + std::to_string(::getpid()) + ".txt");
+        std::ofstream(tmp) << t;
+        out[name] = figures(tmp.string());
+        fs::remove(tmp);
+    }
+    return out;
+}
+
+bool has_note(const EvolverFacts& f, const std::string& what) {
+    for (const auto& n : f.notes)
+        if (n.find(what) != std::string::npos) return true;
+    return false;
+}
+
+}  // namespace
+
+TEST(EvolverFile, EveryEvolverExampleLoadsAndAgreesWithEvolverOrIsRefusedInOneLine) {
+#ifndef PLATEAU_EVOLVER_EXAMPLES
+    GTEST_SKIP() << "Evolver's example datafiles (Debian package evolver-doc) are not installed";
+#else
+    const std::string dir = std::string(PLATEAU_EVOLVER_EXAMPLES) + "/";
+    // The table covers every datafile the package ships.
+    std::set<std::string> shipped, listed;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".fe") shipped.insert(e.path().stem().string());
+    for (const auto& x : kExamples) listed.insert(x.name);
+    EXPECT_EQ(shipped, listed);
+    const auto evolver = example_figures();
+    for (const auto& x : kExamples) {
+        SCOPED_TRACE(x.name);
+        const std::string path = dir + x.name + ".fe";
+        if (x.refused) {
+            const std::string err = error_of([&] { load(path); });
+            EXPECT_EQ(err.rfind(path + ":" + x.refused, 0), 0u) << err;
+            EXPECT_EQ(err.find('\n'), std::string::npos) << err;
+            continue;
+        }
+        ASSERT_TRUE(evolver.count(x.name));
+        const Figures& f = evolver.at(x.name);
+        std::unique_ptr<MeshCluster> c;
+        ASSERT_EQ(error_of([&] { c = load(path); }), "(no error)");
+        const EvolverFacts* facts = c->evolver_facts();
+        ASSERT_TRUE(facts);
+        EXPECT_EQ(static_cast<long>(c->mesh().triangle_count()), f.facets);  // faces split as Evolver splits them
+        EXPECT_EQ(c->bounded_region_count(), f.bodies);
+        if (x.area_note)
+            EXPECT_TRUE(has_note(*facts, x.area_note));
+        else
+            expect_rel(total_area(*c), f.total_area, 1e-9, "total area");
+        if (std::string(x.volumes) != "closed") {
+            EXPECT_TRUE(has_note(*facts, x.volumes));
+            continue;
+        }
+        for (const auto& b : facts->bodies)
+            expect_rel(c->regions()[size_t(b.region)].volume, f.volume.at(b.id), 1e-9, "body " + std::to_string(b.id));
+    }
+    // crystal.fe: a unit cube (Evolver's area is its crystalline energy): area 6, closed form.
+    EXPECT_NEAR(total_area(*load(dir + "crystal.fe")), 6.0, 1e-12);
+#endif
 }
