@@ -1,5 +1,6 @@
 // Plateau — scene files: JSON text (a file, a preset or --set overrides) to SceneSettings.
 // Building what the settings describe is in scene_build.cpp.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -265,6 +266,7 @@ namespace plateau::render {
 std::vector<std::string> preset_names() {
     std::vector<std::string> out;
     for (const auto& [name, text] : preset_table()) out.push_back(name);
+    std::sort(out.begin(), out.end());  // "evolver" before "evolver-cluster"
     return out;
 }
 

@@ -3,7 +3,8 @@
 # plateau_cli_test(<name> EXIT <n> [STDOUT <regex>] [STDERR <regex>] [EXISTS files...]
 #                  [NOT_EXISTS files...] ARGS <plateau arguments...>)
 # Each test runs in its own empty directory ${PLATEAU_CLI_WORK}/<name>; relative file names in
-# ARGS, EXISTS and NOT_EXISTS are relative to it.
+# ARGS, EXISTS and NOT_EXISTS are relative to it. CMake splits lists at ';': write a ';' inside
+# an argument as '<semicolon>'.
 set(PLATEAU_CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 function(plateau_cli_test name)

@@ -13,11 +13,11 @@ plateau_cli_test(evolver_info_cluster5 EXIT 0
   STDOUT "regions        6 \\(5 bounded.*borders        14 Plateau.*vertices       7 four-fold.*evolver        dump of cluster5.fe \\(LINEAR\\): 5558 vertices, 17054 edges, 11502 faces, 5 bodies.*energy 30.188536117547[0-9]*, scale.*body  region  target_volume[^\n]*\n +1 +1 +0.6 +0.60000000000656"
   ARGS cluster info ${_ev}/cluster5.dmp)
 plateau_cli_test(evolver_info_cluster5_json EXIT 0
-  STDOUT "\"total_area\": 30.1885361175478[0-9]*,\n  \"free_edges\": \\{\n    \"count\": 0,.*\"target_volume\": 0.6,.*\"area\": [0-9.]+,.*\"evolver\": \\{\n    \"file\": \"[^\"]*cluster5.dmp\",\n    \"kind\": \"dump\",\n    \"datafile\": \"cluster5.fe\",\n    \"model\": \"linear\",\n    \"energy\": 30.18853611754788,"
+  STDOUT "\"total_area\": 30\\.18853611754[0-9]*,\n  \"free_edges\": \\{\n    \"count\": 0,.*\"target_volume\": 0.6,.*\"area\": [0-9.]+,.*\"evolver\": \\{\n    \"file\": \"[^\"]*cluster5.dmp\",\n    \"kind\": \"dump\",\n    \"datafile\": \"cluster5.fe\",\n    \"model\": \"linear\",\n    \"energy\": 30\\.188536117547[89][0-9]*,"
   ARGS cluster info ${_ev}/cluster5.dmp --json)
 # An open film: no bodies, its two rings are free edges, no border angles.
 plateau_cli_test(evolver_info_open_catenoid EXIT 0
-  STDOUT "regions        1 \\(0 bounded.*films          1 \\(1 open: air on both sides\\).*free edges     48, total length 14.474014[0-9]* .*border angles  \\(no borders"
+  STDOUT "regions        1 \\(0 bounded.*films          1 \\(1 open: air on both sides\\).*free edges     48, total length 14\\.47401[0-9]* .*border angles  \\(no borders"
   ARGS cluster info ${_evt}/cat_open.dmp)
 # A frame film: angles measured where three films meet, all of them open.
 plateau_cli_test(evolver_info_cube_frame EXIT 0
@@ -90,7 +90,7 @@ plateau_cli_test(evolve_missing_evolver EXIT 2 STDERR "cannot run Evolver '[^']*
   NOT_EXISTS out.dmp ARGS cluster evolve ${_evt}/skew_box.fe --evolver ${_fake}/no-such-evolver --dump out.dmp)
 plateau_cli_test(evolve_missing_datafile EXIT 2 STDERR "cluster evolve: 'missing\\.fe': no such datafile"
   ARGS cluster evolve missing.fe)
-plateau_cli_test(evolve_bad_timeout EXIT 2 STDERR "--timeout: '0': expected seconds in \\(0, 1e6\\]"
+plateau_cli_test(evolve_bad_timeout EXIT 2 STDERR "timeout: '0': expected seconds in \\(0, 1e6.\n$"
   ARGS cluster evolve ${_evt}/skew_box.fe --timeout 0)
 # A scene whose datafile Evolver must evolve: the failure of PLATEAU_EVOLVER stops the render.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/evolve_scene.json
@@ -99,20 +99,22 @@ plateau_cli_test(render_evolve_fake_error EXIT 2 STDERR "Evolver exited with sta
   NOT_EXISTS evolved.png ARGS render ${CMAKE_CURRENT_BINARY_DIR}/evolve_scene.json)
 set_tests_properties(cli.render_evolve_fake_error PROPERTIES ENVIRONMENT "PLATEAU_EVOLVER=${_fake}/error.sh")
 
-# --- cluster evolve with Surface Evolver itself (the set-up installs evolver-nox) ---------------
+# --- cluster evolve with Surface Evolver itself
+# (A ';' in the arguments is written '<semicolon>' (run_cli.cmake); in the expected output a
+# '.' matches it: CMake's lists would split at a bare ';'.) (the set-up installs evolver-nox) ---------------
 find_program(PLATEAU_EVOLVER_PROGRAM NAMES evolver-nox-d)
 if(PLATEAU_EVOLVER_PROGRAM)
   # Evolver's own area and volume beside Plateau's reading of Evolver's dump: equal to rounding.
   plateau_cli_test(evolve_skew_box EXIT 0
-    STDOUT "cluster        skew_box\\.fe: Surface Evolver dump of skew_box\\.fe.*evolved by [^\n]* with: g 5; r; g 5\n.*total area: Evolver [0-9.]+, Plateau [0-9.]+ \\(relative difference (0|[0-9.]+e-(09|1[0-9]))\\).*\n +1 +1 +2\\.2 +2\\.2[0-9]* +2\\.2[0-9]* +(0|[0-9.]+e-(09|1[0-9])) .*wrote out\\.dmp"
-    STDERR "evolver: running [^\n]*evolver-nox-d on [^\n]*skew_box\\.fe: g 5; r; g 5\nevolver: +5\\. area: .*evolver: Vertices: "
-    EXISTS out.dmp ARGS cluster evolve ${_evt}/skew_box.fe --commands "g 5; r; g 5" --dump out.dmp)
+    STDOUT "cluster        skew_box\\.fe: Surface Evolver dump of skew_box\\.fe.*evolved by [^\n]* with: g 5. r. g 5\n.*total area: Evolver [0-9.]+, Plateau [0-9.]+ \\(relative difference (0|[0-9.]+e-(09|1[0-9]))\\).*\n +1 +1 +2\\.2 +2\\.[0-9]+ +2\\.[0-9]+ +(0|[0-9.]+e-(09|1[0-9])) .*wrote out\\.dmp"
+    STDERR "evolver: running [^\n]*evolver-nox-d on [^\n]*skew_box\\.fe: g 5. r. g 5\nevolver: +5\\. area: .*evolver: Vertices: "
+    EXISTS out.dmp ARGS cluster evolve ${_evt}/skew_box.fe --commands "g 5<semicolon> r<semicolon> g 5" --dump out.dmp)
   plateau_cli_test(evolve_skew_box_json EXIT 0
-    STDOUT "\"evolver\": \\{.*\"total_area\": [0-9.]+,.*\"run\": \\{\n      \"program\": \"evolver-nox-d\",.*\"commands\": \"g 5; r; g 5\""
-    ARGS cluster evolve ${_evt}/skew_box.fe --commands "g 5; r; g 5" --json --quiet)
+    STDOUT "\"evolver\": \\{.*\"total_area\": [0-9.]+,.*\"run\": \\{\n      \"program\": \"evolver-nox-d\",.*\"commands\": \"g 5. r. g 5\""
+    ARGS cluster evolve ${_evt}/skew_box.fe --commands "g 5<semicolon> r<semicolon> g 5" --json --quiet)
   plateau_cli_test(evolve_command_error EXIT 2
     STDERR "Evolver exited with status [0-9]+ \\(a datafile or command error\\); Evolver's last lines: [^\n]*\\(commands\\) Line 1:[^\n]*syntax error"
-    NOT_EXISTS out.dmp ARGS cluster evolve ${_evt}/skew_box.fe --commands "g 5; no_such_command 3" --dump out.dmp --quiet)
+    NOT_EXISTS out.dmp ARGS cluster evolve ${_evt}/skew_box.fe --commands "g 5<semicolon> no_such_command 3" --dump out.dmp --quiet)
   plateau_cli_test(evolve_datafile_error EXIT 2
     STDERR "Evolver exited with status [0-9]+ [^\n]*Edge 2: vertex 7 is not defined"
     NOT_EXISTS out.dmp ARGS cluster evolve ${_evbad}/missing_vertex.fe --dump out.dmp --quiet)

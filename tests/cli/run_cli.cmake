@@ -1,6 +1,6 @@
 # cmake -P helper for command-line tests: runs a command and checks its exit status, its
 # stdout/stderr against regular expressions, and which files exist afterwards.
-#   -DCMD=<@@-separated list>  -DEXPECT_EXIT=<n>  [-DSTDOUT_REGEX=..] [-DSTDERR_REGEX=..]
+#   -DCMD=<@@-separated list; "<semicolon>" in an argument stands for ';'>  -DEXPECT_EXIT=<n>  [-DSTDOUT_REGEX=..] [-DSTDERR_REGEX=..]
 #   [-DMUST_EXIST=<;-list>] [-DMUST_NOT_EXIST=<;-list>] [-DWORKDIR=<dir> (emptied first)]
 cmake_minimum_required(VERSION 3.25)
 if(WORKDIR)
@@ -8,6 +8,7 @@ if(WORKDIR)
   file(MAKE_DIRECTORY "${WORKDIR}")
 endif()
 string(REPLACE "@@" ";" CMD "${CMD}")
+string(REPLACE "<semicolon>" "\\;" CMD "${CMD}")  # a literal ';' inside one argument
 string(REPLACE "@@" ";" MUST_EXIST "${MUST_EXIST}")
 string(REPLACE "@@" ";" MUST_NOT_EXIST "${MUST_NOT_EXIST}")
 execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
