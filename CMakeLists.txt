@@ -20,11 +20,14 @@ option(PLATEAU_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PLATEAU_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PLATEAU_BUILD_NOTEBOOKS "Build the literate C++ notebooks" ON)
 option(PLATEAU_WARNINGS_AS_ERRORS "Treat project warnings as errors" ON)
+option(PLATEAU_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+set(PLATEAU_SANITIZE "" CACHE STRING "Sanitizers for every project target, e.g. 'address,undefined'")
 set(PLATEAU_ARCH "auto" CACHE STRING
     "Target ISA: 'auto' (x86-64-v3 when this CPU has AVX2+FMA), 'native', 'baseline', or a -march value")
 
 include(cmake/PlateauDependencies.cmake)
 include(cmake/PlateauCompileOptions.cmake)
+include(cmake/PlateauModules.cmake)
 
 # Data shipped with the repository (CIE tables, the Surface Evolver example).
 set(PLATEAU_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
@@ -36,6 +39,7 @@ add_subdirectory(studies)
 if(PLATEAU_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)
 endif()
 if(PLATEAU_BUILD_NOTEBOOKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/notebooks_cpp/CMakeLists.txt)
   add_subdirectory(notebooks_cpp)

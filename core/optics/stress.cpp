@@ -13,6 +13,7 @@
 #include <numbers>
 #include <vector>
 
+#include "common/random.h"
 #include "optics/thin_film.h"
 #include "spectral/film_kernel.h"
 
@@ -22,15 +23,15 @@ namespace {
 
 using LD = long double;
 
+/// The SplitMix64 generator: the finaliser of a counter advanced by the golden-ratio increment.
 struct Rng {
     std::uint64_t s;
     std::uint64_t next() {
-        std::uint64_t x = (s += 0x9E3779B97F4A7C15ull);
-        x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-        x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-        return x ^ (x >> 31);
+        const std::uint64_t h = splitmix64(s);  // finalises s + 0x9E3779B97F4A7C15
+        s += 0x9E3779B97F4A7C15ull;
+        return h;
     }
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+    double uniform() { return uniform01(next()); }
     bool chance(double p) { return uniform() < p; }
 };
 
@@ -209,8 +210,8 @@ void run_chunk(std::uint64_t seed, std::uint64_t chunk, std::uint64_t count, Loc
         spectral::FilmNodes nodes = spectral::FilmNodes::make(lam, nn);
         spectral::film_kernel_sp<double>(nodes, d, ci, {od[0], od[1], od[2], od[3]});
         spectral::film_kernel_sp<float>(nodes, d, cf, {of[0], of[1], of[2], of[3]});
-        const bool rec = kind == 2 && nodes.even_wavenumber && nodes.constant_ior;
-        const char* path = rec ? "kernel-recurrence" : (nodes.constant_ior ? "kernel-constant" : "kernel-dispersive");
+        const bool rec = kind == 2 && nodes.even_wavenumber && nodes.constant_ior();
+        const char* path = rec ? "kernel-recurrence" : (nodes.constant_ior() ? "kernel-constant" : "kernel-dispersive");
         for (size_t k = 0; k < K && done < count; ++k, ++done) {
             RT4 ref_d, ref_f;
             if (rec) {

@@ -1,5 +1,6 @@
 // Plateau — scenes: SceneSettings to the cluster, tracer, environment and thickness field a
 // render needs, the scene's scheme, and the metadata written with a render.
+#include <chrono>
 #include <filesystem>
 #include <map>
 
@@ -10,21 +11,53 @@
 #include "geometry/polytope.h"
 #include "geometry/vec4.h"
 #include "optics/ior.h"
+#include "render/auto_scheme.h"
 #include "render/scene.h"
+#include "thickness/drainage.h"
 
 namespace plateau::render {
 
 namespace fs = std::filesystem;
 using Imath::V3d;
 
-std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const std::string& spec) {
+namespace {
+spectral::SchemeOptions scene_scheme_options(const SceneSettings& s) {
     spectral::SchemeOptions o;
     o.illuminant = colour::Illuminant::parse(s.illuminant, "render.illuminant");
     o.observer = colour::parse_observer(s.observer, "render.observer");
     o.ior = optics::IorModel::parse(s.ior, "film.ior");
     o.incoherent_above_nm = s.incoherent_above_nm.value_or(-1.0);
     o.seed = s.render.seed;
-    return spectral::make_scheme(spec, o, "render.scheme");
+    return o;
+}
+}  // namespace
+
+std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const std::string& spec) {
+    if (is_auto_scheme(spec)) {
+        parse_auto_tolerance(spec, "render.scheme");
+        throw Error("render.scheme: '" + spec +
+                    "': auto:TOL is chosen from a built scene (plateau render, study images)");
+    }
+    return spectral::make_scheme(spec, scene_scheme_options(s), "render.scheme");
+}
+
+std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const BuiltScene& b,
+                                                    const std::string& spec, std::string* explanation) {
+    if (explanation) explanation->clear();
+    if (!is_auto_scheme(spec)) return make_scene_scheme(s, spec);
+    const double tol = parse_auto_tolerance(spec, "render.scheme");
+    const spectral::SchemeOptions o = scene_scheme_options(s);
+    const SceneFilmRange range = probe_film_range(s.camera, b.scene(), b.field->min_nm(), b.field->max_nm());
+    const AutoChoice choice = choose_scheme_for_range(range, tol, o);
+    if (explanation) *explanation = choice.explanation;
+    return spectral::make_scheme(choice.spec, o, "render.scheme");
+}
+
+void validate_scene_scheme(const SceneSettings& s, const std::string& spec) {
+    if (is_auto_scheme(spec))
+        parse_auto_tolerance(spec, "render.scheme");
+    else
+        make_scene_scheme(s, spec);
 }
 
 namespace {
@@ -62,6 +95,20 @@ FilmScene BuiltScene::scene() const {
     fs.environment = environment.get();
     const thickness::ThicknessField* f = field.get();
     const std::vector<thickness::BubbleFrame>* frames = &film_frames;
+    if (drainage) {
+        const thickness::DrainageField* d = drainage.get();
+        const thickness::DrainageState* st = drainage_state.get();
+        if (to_material) {
+            const std::vector<int>* ref = &reference_film;
+            const auto* map = &to_material;
+            fs.thickness_nm = [d, st, ref, map](int film, const V3d& p) {
+                return d->thickness_nm((*ref)[size_t(film)], (*map)(p), *st);
+            };
+        } else {
+            fs.thickness_nm = [d, st](int film, const V3d& p) { return d->thickness_nm(film, p, *st); };
+        }
+        return fs;
+    }
     if (to_material) {
         const std::vector<int>* ref = &reference_film;
         const auto* map = &to_material;
@@ -171,6 +218,12 @@ BuiltScene build_scene(const SceneSettings& s, const AnimationFrame& af) {
         const V3d shift = s.thickness.up * (af.drift_per_frame * af.frame);
         b.to_material = [shift](const V3d& p) { return p + shift; };
     }
+    if (ref.drainage) {
+        const auto t0 = std::chrono::steady_clock::now();
+        b.drainage = ref.drainage;
+        b.drainage_state = ref.drainage->solve(af.time_s.value_or(s.thickness.time_s));
+        b.drainage_solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     return b;
 }
 
@@ -180,6 +233,12 @@ BuiltScene build_scene(const SceneSettings& s) {
     finish_scene(s, b);
     for (size_t f = 0; f < b.cluster->films().size(); ++f)
         b.film_frames.push_back(thickness::bubble_frame(b.cluster->film_bubble(int(f)).bounds, s.thickness.up));
+    if (s.thickness.model == thickness::ThicknessModel::Drainage) {
+        const auto t0 = std::chrono::steady_clock::now();
+        b.drainage = thickness::make_drainage_field(*b.cluster, s.thickness);
+        b.drainage_state = b.drainage->solve(s.thickness.time_s);
+        b.drainage_solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     return b;
 }
 
@@ -189,11 +248,7 @@ std::vector<io::ImageAttribute> render_metadata(const SceneSettings& s, const Re
     const auto add = [&](const char* name, bool on) {
         shortcuts += std::string(shortcuts.empty() ? "" : ",") + name + "=" + (on ? "on" : "off");
     };
-    add("skip_misses", rs.shortcuts.skip_misses);
-    add("early_termination", rs.shortcuts.early_termination);
-    add("single_polarisation", rs.shortcuts.single_polarisation);
-    add("recurrence", rs.shortcuts.recurrence);
-    add("skip_unused_aovs", rs.shortcuts.skip_unused_aovs);
+    for (const auto& sh : shortcut_table()) add(sh.name, rs.shortcuts.*sh.flag);
     return {
         {"plateau:version", std::string(PLATEAU_VERSION_STRING) + " (" + PLATEAU_GIT_DESCRIBE + ")"},
         {"plateau:scene", s.source},

@@ -1,17 +1,38 @@
 // plateau — the command-line front end of Plateau. Every subcommand is registered from its
 // own folder under studies/ (see cli/command.h).
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
+#include <new>
 #include <string>
 
 #include "cli/commands.h"
 #include "cli/mpi_session.h"
 #include "common/error.h"
+#include "common/module.h"
 #include "common/version.h"
+#include "io/atomic_file.h"
+
+namespace {
+// PLATEAU_REPORT_LIBRARIES=FILE: at exit, FILE lists every shared object the process mapped, one
+// a line — what the tests check to show that a command loads only the libraries it uses.
+void report_libraries() {
+    const char* path = std::getenv("PLATEAU_REPORT_LIBRARIES");
+    if (!path || !*path) return;
+    if (std::FILE* f = std::fopen(path, "w")) {
+        for (const auto& name : plateau::modules::loaded_objects()) std::fprintf(f, "%s\n", name.c_str());
+        std::fclose(f);
+    }
+}
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace plateau;
+    if (std::getenv("PLATEAU_REPORT_LIBRARIES")) std::atexit(report_libraries);
     cli::mpi::init(&argc, &argv);
+    // SIGINT/SIGTERM remove the temporary files of outputs being written, then end the process.
+    io::install_signal_cleanup();
     // Under MPI only rank 0 reports; the others keep stderr for their errors.
     if (cli::mpi::active() && !cli::mpi::is_root()) std::freopen("/dev/null", "w", stdout);
     CLI::App app{
@@ -33,6 +54,7 @@ int main(int argc, char** argv) {
     cli::register_study(app, chosen);
     cli::register_study_images(app, chosen);
     cli::register_stress(app, chosen);
+    cli::register_design(app, chosen);
     cli::register_cluster(app, chosen);
     cli::register_thickness(app, chosen);
     cli::register_view(app, chosen);
@@ -59,12 +81,12 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         std::string where = "plateau";
         for (const auto* sub : app.get_subcommands()) where += " " + sub->get_name();
-        std::fprintf(stderr, "%s: error: %s\n", where.c_str(), e.what());
+        std::fprintf(stderr, "%s: error: %s\n", where.c_str(), one_line(e.what()).c_str());
         if (app.get_subcommands().empty()) std::fprintf(stderr, "Run 'plateau --help' for the list of subcommands.\n");
         return cli::kExitUsage;
     } catch (const Error& e) {
         // Raised by an option callback.
-        std::fprintf(stderr, "plateau: error: %s\n", e.what());
+        std::fprintf(stderr, "plateau: error: %s\n", one_line(e.what()).c_str());
         return cli::kExitUsage;
     }
 
@@ -82,6 +104,16 @@ int main(int argc, char** argv) {
         return status;
     } catch (const Error& e) {
         cli::mpi::fail(where, e.what(), cli::kExitUsage);
+    } catch (const std::bad_alloc&) {
+        cli::mpi::fail(where,
+                       "out of memory: the job needs more memory than this machine has available (reduce the image "
+                       "size, samples, AOVs or spectral channels)",
+                       cli::kExitUsage);
+    } catch (const std::filesystem::filesystem_error& e) {
+        // The file system refused a name or an operation (name too long, permission denied, ...).
+        std::string msg = e.code().message();
+        if (!e.path1().empty()) msg = e.path1().string() + ": " + msg;
+        cli::mpi::fail(where, msg, cli::kExitUsage);
     } catch (const std::exception& e) {
         cli::mpi::fail(where, std::string("internal error: ") + e.what(), 1);
     }

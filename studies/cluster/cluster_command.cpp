@@ -18,6 +18,7 @@
 #include "common/parse.h"
 #include "geometry/cluster.h"
 #include "geometry/mesh_io.h"
+#include "io/atomic_file.h"
 #include "thickness/thickness_field.h"
 #include "vtp_writer.h"
 
@@ -76,6 +77,7 @@ int run_export(const ExportOptions& o) {
 
     const std::string summary =
         std::to_string(mesh.triangle_count()) + " triangles, " + std::to_string(c->films().size()) + " films";
+    io::OutputGroup group;  // every requested file, or none
     if (!o.vtp.empty()) {
         viz::VtpOptions vo;
         vo.ascii = o.ascii;
@@ -105,6 +107,7 @@ int run_export(const ExportOptions& o) {
         geometry::write_obj(o.obj, mesh);
         std::printf("wrote %s: %s, %zu vertices with normals\n", o.obj.c_str(), summary.c_str(), mesh.vertex_count());
     }
+    group.commit();
     if (c->as_analytic())
         std::printf(
             "tessellation   resolution %d: triangle centroids within %.3g of the exact films (%.3g of the cluster "
