@@ -53,6 +53,7 @@ add_library(plateau_core STATIC
   render/camera.cpp
   render/progress.cpp
   render/ray_tracer.cpp
+  render/cluster_tracer.cpp
   render/renderer.cpp
   render/output.cpp
   render/scene_file.cpp
@@ -62,7 +63,6 @@ add_library(plateau_core STATIC
   ${_presets_cpp}
   geometry/types.cpp
   geometry/vec4.cpp
-  geometry/bvh.cpp
   geometry/sectors.cpp
   geometry/cluster.cpp
   geometry/polytope.cpp

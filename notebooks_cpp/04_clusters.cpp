@@ -11,6 +11,7 @@
 #include "geometry/cluster_factory.h"
 #include "geometry/polytope.h"
 #include "notebook.h"
+#include "render/cluster_tracer.h"
 
 using namespace plateau;
 using geometry::Vec3;
@@ -279,7 +280,8 @@ int main(int argc, char** argv) {
     // ## A slice through the 120-cell
     //
     // Finally a picture, made with nothing but the cluster's exact ray queries:
-    // `Cluster::intersect_all(ray, tmin, tmax, hits)` returns every film a ray crosses. Rays in
+    // `render::ClusterTracer(cluster).all_hits(origin, direction, tmin, tmax, hits)` returns every
+    // film a ray crosses (Embree finds the candidates, the cluster intersects them exactly). Rays in
     // the plane z = 0, along x and along y, mark where the films cut that plane; each point is
     // coloured by the outer layer of the two bubbles its film separates. The slice shows the
     // shells of the 120-cell: large bubbles next to the outside, ever smaller ones towards the
@@ -290,18 +292,19 @@ int main(int argc, char** argv) {
     const int lines = nb.fast() ? 240 : 700;
     const auto slice_figure = [&](double half, const std::string& title, const std::string& png) {
         std::vector<viz::Series> by_layer(8);
-        std::vector<geometry::Hit> hits;
+        const render::ClusterTracer tracer(*c120);
+        std::vector<render::SurfaceHit> hits;
         for (int axis = 0; axis < 2; ++axis)
             for (int i = 0; i <= lines; ++i) {
                 const double u = -half + 2 * half * i / lines;
-                geometry::Ray ray;
-                ray.origin = axis == 0 ? Vec3(-2, u, 0) : Vec3(u, -2, 0);
-                ray.direction = axis == 0 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-                c120->intersect_all(ray, 0, 4, hits);
+                const Vec3 origin = axis == 0 ? Vec3(-2, u, 0) : Vec3(u, -2, 0);
+                const Vec3 direction = axis == 0 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+                tracer.all_hits(origin, direction, 0, 4, hits);
                 for (const auto& h : hits) {
                     if (std::abs(h.position.x) > half || std::abs(h.position.y) > half) continue;
-                    const int layer = std::min(c120->regions()[size_t(h.region_front)].layer,
-                                               c120->regions()[size_t(h.region_back)].layer);
+                    const auto& film = c120->films()[size_t(h.film)];
+                    const int layer = std::min(c120->regions()[size_t(film.region_front)].layer,
+                                               c120->regions()[size_t(film.region_back)].layer);
                     by_layer[size_t(layer)].x.push_back(h.position.x);
                     by_layer[size_t(layer)].y.push_back(h.position.y);
                 }

@@ -131,30 +131,6 @@ int AnalyticCluster::intersect_film_all(int film, const Ray& ray, double tmin, d
     return k;
 }
 
-std::optional<Hit> AnalyticCluster::intersect_first(const Ray& ray, double tmin, double tmax) const {
-    std::optional<Hit> best;
-    m_bvh.traverse(ray, tmin, tmax, [&](std::uint32_t film, double& tfar) {
-        if (auto h = intersect_film(static_cast<int>(film), ray, tmin, tfar)) {
-            if (!best || h->t < best->t || (h->t == best->t && h->film_id < best->film_id)) {
-                best = h;
-                tfar = h->t;
-            }
-        }
-    });
-    return best;
-}
-
-void AnalyticCluster::intersect_all(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) const {
-    out.clear();
-    std::array<Hit, 2> hits;
-    m_bvh.traverse(ray, tmin, tmax, [&](std::uint32_t film, double&) {
-        const int n = intersect_film_all(static_cast<int>(film), ray, tmin, tmax, hits);
-        for (int i = 0; i < n; ++i) out.push_back(hits[i]);
-    });
-    std::sort(out.begin(), out.end(),
-              [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.film_id < b.film_id); });
-}
-
 std::array<double, 3> AnalyticCluster::local_sector_angles(const std::array<int, 3>& films,
                                                            const std::array<int, 3>& regions, const Vec3& p,
                                                            const Vec3& tangent) const {
@@ -217,7 +193,6 @@ void AnalyticCluster::finish_analytic(bool layers_by_adjacency) {
             b.min -= Vec3(pad, pad, pad);
             b.max += Vec3(pad, pad, pad);
         }
-    m_bvh.build(m_world_bounds);
 }
 
 }  // namespace plateau::geometry

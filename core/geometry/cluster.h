@@ -1,8 +1,9 @@
 // Plateau geometry — soap-bubble clusters as the renderer sees them (docs/design.md §4).
 //
-// A Cluster is a set of films (each separating two regions), with exact ray queries, topology
-// (Plateau borders, four-fold vertices), region volumes and layers, and a tessellation for
-// export. Two families:
+// A Cluster is a set of films (each separating two regions), with topology (Plateau borders,
+// four-fold vertices), region volumes and layers, and a tessellation for export. Rays are traced
+// through Embree (render/cluster_tracer.h), which calls the exact per-film routines here for
+// analytic films. Two families:
 //   * AnalyticCluster — every film is a piece of a sphere or a plane cut out by a predicate
 //     (polytope clusters by stereographic projection, the single and the standard double bubble).
 //     For Embree user geometry: film_bounds(), intersect_film(), intersect_film_all(),
@@ -20,7 +21,6 @@
 #include <string>
 #include <vector>
 
-#include "geometry/bvh.h"
 #include "geometry/types.h"
 
 namespace plateau::geometry {
@@ -60,12 +60,6 @@ public:
     int bounded_region_count() const { return static_cast<int>(m_regions.size()) - 1; }
     /// The bubble a film belongs to for gravity and thickness purposes: its front region.
     const RegionInfo& film_bubble(int film) const { return m_regions[m_films[film].region_front]; }
-
-    /// The nearest hit with t in [tmin, tmax], if any.
-    virtual std::optional<Hit> intersect_first(const Ray& ray, double tmin, double tmax) const = 0;
-    /// Every hit with t in [tmin, tmax], sorted by t (ties by film id). `out` is cleared first.
-    /// A ray through a border may report a hit on each film meeting there.
-    virtual void intersect_all(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) const = 0;
 
     /// Triangles for export and viewing, vertices per film. Analytic clusters: vertices lie on
     /// the exact surfaces and the flat-triangle error shrinks as resolution⁻²; meshes return
@@ -141,9 +135,6 @@ public:
     /// All (at most two) intersections with the film, ascending t; returns their number.
     int intersect_film_all(int film, const Ray& ray, double tmin, double tmax, std::array<Hit, 2>& out) const;
 
-    std::optional<Hit> intersect_first(const Ray& ray, double tmin, double tmax) const override;
-    void intersect_all(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) const override;
-
 protected:
     /// A film in local coordinates: its surface, the predicates that cut it out (inside where
     /// every q(p)/(1 + |p|²) ≤ tolerance) and its exact local bounding box.
@@ -161,8 +152,7 @@ protected:
     /// The box of the axis-extreme points (centre ± radius·e_k) of a sphere film that lie on the
     /// film; empty for planes. With the boxes of the film's boundary arcs it gives the exact box.
     Box3 sphere_extremes_on_film(int film) const;
-    /// World surfaces, padded world boxes, region data and the BVH, once m_local and m_placement
-    /// are set.
+    /// World surfaces, padded world boxes and region data, once m_local and m_placement are set.
     void finish_analytic(bool layers_by_adjacency);
 
     std::vector<LocalFilm> m_local;
@@ -171,7 +161,6 @@ private:
     Hit make_hit(int film, const Ray& ray, double t) const;
     std::vector<FilmSurface> m_world_surface;
     std::vector<Box3> m_world_bounds;
-    detail::Bvh m_bvh;
 };
 
 /// A triangle-mesh cluster (Surface Evolver output or any mesh with a region pair per triangle).
@@ -208,17 +197,13 @@ public:
     /// Vertices where three or more borders meet other than four (irregular junctions).
     size_t irregular_junction_count() const { return m_irregular_junctions; }
 
-    std::optional<Hit> intersect_first(const Ray& ray, double tmin, double tmax) const override;
-    void intersect_all(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) const override;
     TriangleMesh tessellate(int) const override { return m_mesh; }
 
 private:
     MeshCluster() = default;
-    bool intersect_triangle(int tri, const Ray& ray, double tmin, double tmax, Hit& hit) const;
 
     TriangleMesh m_mesh;
     size_t m_open_edges = 0, m_inconsistent_edges = 0, m_orientation_conflicts = 0, m_irregular_junctions = 0;
-    detail::Bvh m_bvh;
 };
 
 }  // namespace plateau::geometry

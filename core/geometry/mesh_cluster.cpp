@@ -288,71 +288,14 @@ std::unique_ptr<MeshCluster> MeshCluster::build(std::string name, std::vector<Ve
     for (size_t e = 0; e < triple.size(); ++e)
         if (!done[e]) walk(triple[e].a, static_cast<int>(e));  // closed loops
 
-    // Bounds, layers, BVH.
-    std::vector<Box3> film_boxes(cl->m_films.size()), tri_boxes(mesh.triangles.size());
-    for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-        for (int i : mesh.triangles[t]) tri_boxes[t].extendBy(mesh.positions[i]);
-        film_boxes[mesh.triangle_film[t]].extendBy(tri_boxes[t]);
-    }
+    // Bounds and layers.
+    std::vector<Box3> film_boxes(cl->m_films.size());
+    for (size_t t = 0; t < mesh.triangles.size(); ++t)
+        for (int i : mesh.triangles[t]) film_boxes[mesh.triangle_film[t]].extendBy(mesh.positions[i]);
     cl->finish_regions(film_boxes, true);
-    cl->m_bvh.build(tri_boxes);
     cl->m_description = "triangle mesh: " + std::to_string(nv) + " vertices, " + std::to_string(tris.size()) +
                         " triangles, " + std::to_string(cl->bounded_region_count()) + " bodies";
     return cl;
-}
-
-bool MeshCluster::intersect_triangle(int tri, const Ray& ray, double tmin, double tmax, Hit& hit) const {
-    // Möller & Trumbore, "Fast, minimum storage ray/triangle intersection", JGT 2(1) (1997); the
-    // barycentric tests allow 1e-12 so that rays through a shared edge hit at least one triangle.
-    constexpr double eps = 1e-12;
-    const auto& T = m_mesh.triangles[tri];
-    const Vec3 &p0 = m_mesh.positions[T[0]], &p1 = m_mesh.positions[T[1]], &p2 = m_mesh.positions[T[2]];
-    const Vec3 e1 = p1 - p0, e2 = p2 - p0;
-    const Vec3 pv = ray.direction.cross(e2);
-    const double det = e1.dot(pv);
-    if (det == 0 || !std::isfinite(det)) return false;
-    const double inv = 1 / det;
-    const Vec3 tv = ray.origin - p0;
-    const double u = tv.dot(pv) * inv;
-    if (u < -eps || u > 1 + eps) return false;
-    const Vec3 qv = tv.cross(e1);
-    const double v = ray.direction.dot(qv) * inv;
-    if (v < -eps || u + v > 1 + eps) return false;
-    const double t = e2.dot(qv) * inv;
-    if (!(t >= tmin && t <= tmax)) return false;
-    hit.t = t;
-    hit.position = ray.origin + t * ray.direction;
-    hit.geometric_normal = e1.cross(e2).normalized();
-    hit.normal =
-        ((1 - u - v) * m_mesh.normals[T[0]] + u * m_mesh.normals[T[1]] + v * m_mesh.normals[T[2]]).normalized();
-    hit.film_id = m_mesh.triangle_film[tri];
-    hit.region_front = m_mesh.triangle_front[tri];
-    hit.region_back = m_mesh.triangle_back[tri];
-    return true;
-}
-
-std::optional<Hit> MeshCluster::intersect_first(const Ray& ray, double tmin, double tmax) const {
-    std::optional<Hit> best;
-    Hit h;
-    m_bvh.traverse(ray, tmin, tmax, [&](std::uint32_t tri, double& tfar) {
-        if (intersect_triangle(static_cast<int>(tri), ray, tmin, tfar, h)) {
-            if (!best || h.t < best->t) {
-                best = h;
-                tfar = h.t;
-            }
-        }
-    });
-    return best;
-}
-
-void MeshCluster::intersect_all(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) const {
-    out.clear();
-    Hit h;
-    m_bvh.traverse(ray, tmin, tmax, [&](std::uint32_t tri, double&) {
-        if (intersect_triangle(static_cast<int>(tri), ray, tmin, tmax, h)) out.push_back(h);
-    });
-    std::sort(out.begin(), out.end(),
-              [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.film_id < b.film_id); });
 }
 
 }  // namespace plateau::geometry

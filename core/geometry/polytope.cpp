@@ -389,7 +389,7 @@ void PolytopeCluster::build_film_surfaces() {
 }
 
 void PolytopeCluster::place_and_measure_volumes() {
-    // Placement, world data, BVH.
+    // Placement, world data.
     Box3 local;
     for (const auto& lf : m_local) local.extendBy(lf.bounds);
     m_placement = resolve_placement(m_options.placement, local);

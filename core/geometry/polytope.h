@@ -86,7 +86,7 @@ private:
     void find_junctions_and_borders(const Adjacency& adjacency);
     /// Each film's sphere or plane, its face polygon, its edge constraints and its exact box.
     void build_film_surfaces();
-    /// Placement in the world, the world data and the BVH, and the bubbles' volumes.
+    /// Placement in the world, the world data, and the bubbles' volumes.
     void place_and_measure_volumes();
     /// Sector angles and lengths of the borders; junction positions in the world.
     void measure_borders();

@@ -18,12 +18,30 @@ namespace {
 /// The extended context: Embree passes it to every callback of one traversal.
 struct HitContext {
     RTCIntersectContext base;
-    std::vector<SurfaceHit>* hits;
+    std::vector<SurfaceHit>* hits;  ///< all hits; null in a closest-hit traversal
+    SurfaceHit* best;               ///< closest-hit traversal: the nearest hit so far
+    bool found;
     const AnalyticFilms* analytic;
     const FilmMesh* mesh;
     V3d o, d;  // the ray in double precision
     double tmin, tmax;
 };
+
+/// Closest-hit traversal: keeps `h` when it is nearer than the best so far (ties: lower film).
+bool keep_nearest(HitContext& ctx, const SurfaceHit& h) {
+    if (ctx.found && !(h.t < ctx.best->t || (h.t == ctx.best->t && h.film < ctx.best->film))) return false;
+    *ctx.best = h;
+    ctx.found = true;
+    ctx.tmax = h.t;
+    return true;
+}
+
+/// The ray's far end in float for Embree, never below t (so nothing nearer is culled).
+float float_above(double t) {
+    if (t == std::numeric_limits<double>::infinity()) return std::numeric_limits<float>::infinity();
+    const float f = static_cast<float>(t);
+    return static_cast<double>(f) >= t ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+}
 
 void error_callback(void*, RTCError code, const char* str) {
     // Embree errors here are programming errors (bad buffers); surface them loudly.
@@ -48,8 +66,20 @@ void analytic_intersect(const RTCIntersectFunctionNArguments* args) {
     auto* ctx = reinterpret_cast<HitContext*>(args->context);
     SurfaceHit h[2];
     const int n = ctx->analytic->intersect(args->primID, ctx->o, ctx->d, ctx->tmin, ctx->tmax, h);
-    for (int i = 0; i < n; ++i) ctx->hits->push_back(h[i]);
-    // Never report the hit: traversal continues through every primitive.
+    for (int i = 0; i < n; ++i) h[i].geometric_normal = h[i].normal;  // exact surfaces: one normal
+    if (ctx->hits) {
+        for (int i = 0; i < n; ++i) ctx->hits->push_back(h[i]);
+        return;  // never report the hit: traversal continues through every primitive
+    }
+    bool kept = false;
+    for (int i = 0; i < n; ++i) kept = keep_nearest(*ctx, h[i]) || kept;
+    if (kept) {
+        // Report it: Embree shortens the ray and skips the boxes behind it.
+        auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+        rh->ray.tfar = float_above(ctx->tmax);
+        rh->hit.geomID = args->geomID;
+        rh->hit.primID = args->primID;
+    }
 }
 
 void mesh_filter(const RTCFilterFunctionNArguments* args) {
@@ -67,9 +97,16 @@ void mesh_filter(const RTCFilterFunctionNArguments* args) {
                                      : m.normals[i0] * w + m.normals[i1] * u + m.normals[i2] * v;
     if (n.length() == 0) n = Imath::V3f(hit->Ng_x, hit->Ng_y, hit->Ng_z);
     h.normal = V3d(n.x, n.y, n.z).normalized();
+    const Imath::V3f &p0 = m.positions[i0], &p1 = m.positions[i1], &p2 = m.positions[i2];
+    const Imath::V3f ng = (p1 - p0).cross(p2 - p0);  // the right-hand normal of the triangle
+    h.geometric_normal = V3d(ng.x, ng.y, ng.z).normalized();
     h.film = m.film_of_triangle[tri];
-    ctx->hits->push_back(h);
-    args->valid[0] = 0;  // reject: keep traversing
+    if (ctx->hits) {
+        ctx->hits->push_back(h);
+        args->valid[0] = 0;  // reject: keep traversing
+    } else if (!keep_nearest(*ctx, h)) {
+        args->valid[0] = 0;
+    }
 }
 
 }  // namespace
@@ -133,13 +170,8 @@ RayTracer::RayTracer(const AnalyticFilms* analytic, const FilmMesh* mesh) : m_im
 
 RayTracer::~RayTracer() = default;
 
-void RayTracer::all_hits(const V3d& o, const V3d& d, double tmin, double tmax, std::vector<SurfaceHit>& out) const {
-    out.clear();
-    HitContext ctx;
-    rtcInitIntersectContext(&ctx.base);
-    ctx.hits = &out;
-    ctx.analytic = m_impl->analytic;
-    ctx.mesh = m_impl->mesh;
+namespace {
+void trace(RTCScene scene, HitContext& ctx, const V3d& o, const V3d& d, double tmin, double tmax) {
     ctx.o = o;
     ctx.d = d;
     ctx.tmin = tmin;
@@ -159,7 +191,20 @@ void RayTracer::all_hits(const V3d& o, const V3d& d, double tmin, double tmax, s
     rh.ray.time = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(m_impl->scene, &ctx.base, &rh);
+    rtcIntersect1(scene, &ctx.base, &rh);
+}
+}  // namespace
+
+void RayTracer::all_hits(const V3d& o, const V3d& d, double tmin, double tmax, std::vector<SurfaceHit>& out) const {
+    out.clear();
+    HitContext ctx;
+    rtcInitIntersectContext(&ctx.base);
+    ctx.hits = &out;
+    ctx.best = nullptr;
+    ctx.found = false;
+    ctx.analytic = m_impl->analytic;
+    ctx.mesh = m_impl->mesh;
+    trace(m_impl->scene, ctx, o, d, tmin, tmax);
     std::sort(out.begin(), out.end(),
               [](const SurfaceHit& a, const SurfaceHit& b) { return a.t < b.t || (a.t == b.t && a.film < b.film); });
     // A ray through a shared mesh edge can report both triangles of the same film: drop
@@ -171,11 +216,15 @@ void RayTracer::all_hits(const V3d& o, const V3d& d, double tmin, double tmax, s
 }
 
 bool RayTracer::first_hit(const V3d& o, const V3d& d, double tmin, double tmax, SurfaceHit& hit) const {
-    std::vector<SurfaceHit> all;
-    all_hits(o, d, tmin, tmax, all);
-    if (all.empty()) return false;
-    hit = all.front();
-    return true;
+    HitContext ctx;
+    rtcInitIntersectContext(&ctx.base);
+    ctx.hits = nullptr;
+    ctx.best = &hit;
+    ctx.found = false;
+    ctx.analytic = m_impl->analytic;
+    ctx.mesh = m_impl->mesh;
+    trace(m_impl->scene, ctx, o, d, tmin, tmax);
+    return ctx.found;
 }
 
 }  // namespace plateau::render

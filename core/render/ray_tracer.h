@@ -6,7 +6,9 @@
 // clusters) registered as Embree triangles with per-triangle film ids. Traversal never
 // accepts a hit: every candidate is recorded through an extended intersect context and
 // rejected, so Embree visits every primitive the ray can meet (the all-hits pattern of
-// docs/design.md §9.5). Hits are then sorted by distance and duplicates removed.
+// docs/design.md §9.5). Hits are then sorted by distance and duplicates removed. The nearest
+// hit alone is a closest-hit traversal: each candidate nearer than the best so far is accepted
+// and shortens the ray, so Embree skips what lies behind it.
 #pragma once
 
 #include <Imath/ImathBox.h>
@@ -22,7 +24,8 @@ namespace plateau::render {
 struct SurfaceHit {
     double t = 0;
     Imath::V3d position{0, 0, 0};
-    Imath::V3d normal{0, 0, 1};  ///< unit shading normal (interpolated for meshes)
+    Imath::V3d normal{0, 0, 1};            ///< unit shading normal (interpolated for meshes)
+    Imath::V3d geometric_normal{0, 0, 1};  ///< unit normal of the surface hit (meshes: the flat triangle's)
     int film = -1;
 };
 
@@ -56,7 +59,7 @@ public:
     /// All hits along o + t d, t in (tmin, tmax), sorted by t; `out` is cleared first.
     void all_hits(const Imath::V3d& o, const Imath::V3d& d, double tmin, double tmax,
                   std::vector<SurfaceHit>& out) const;
-    /// The nearest hit only (for AOV-only passes and tests).
+    /// The nearest hit only, t in (tmin, tmax) (ties: the lower film id).
     bool first_hit(const Imath::V3d& o, const Imath::V3d& d, double tmin, double tmax, SurfaceHit& hit) const;
 
     Imath::Box3d bounds() const { return m_bounds; }

@@ -25,6 +25,8 @@ class Cluster;
 
 namespace plateau::render {
 
+class ClusterTracer;
+
 struct ClusterSettings {
     std::string spec = "120cell";  ///< a cluster name (5cell, 8cell, 120cell, ...) or a mesh file
     std::string bodies;            ///< the bodies CSV of a mesh file ("" = beside it)
@@ -73,9 +75,7 @@ std::string preset_text(const std::string& name);
 /// Everything built from the settings, ready to render.
 struct BuiltScene {
     std::unique_ptr<geometry::Cluster> cluster;
-    std::unique_ptr<AnalyticFilms> analytic;
-    std::unique_ptr<FilmMesh> mesh;
-    std::unique_ptr<RayTracer> tracer;
+    std::unique_ptr<ClusterTracer> tracer;  ///< the cluster's films registered with Embree
     std::unique_ptr<Environment> environment;
     std::unique_ptr<thickness::ThicknessField> field;
     std::vector<thickness::BubbleFrame> film_frames;  ///< per film: its bubble's frame

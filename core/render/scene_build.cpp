@@ -10,6 +10,7 @@
 #include "geometry/polytope.h"
 #include "geometry/vec4.h"
 #include "optics/ior.h"
+#include "render/cluster_tracer.h"
 #include "render/scene.h"
 
 namespace plateau::render {
@@ -27,38 +28,13 @@ std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, cons
     return spectral::make_scheme(spec, o, "render.scheme");
 }
 
-namespace {
-
-class ClusterFilms final : public AnalyticFilms {
-public:
-    explicit ClusterFilms(const geometry::AnalyticCluster& c) : m_c(c) {}
-    size_t count() const override { return m_c.films().size(); }
-    Imath::Box3d bounds(size_t film) const override { return m_c.film_bounds(int(film)); }
-    int intersect(size_t film, const V3d& o, const V3d& d, double tmin, double tmax, SurfaceHit out[2]) const override {
-        std::array<geometry::Hit, 2> h;
-        const int n = m_c.intersect_film_all(int(film), geometry::Ray{o, d}, tmin, tmax, h);
-        for (int i = 0; i < n; ++i) {
-            out[i].t = h[size_t(i)].t;
-            out[i].position = h[size_t(i)].position;
-            out[i].normal = h[size_t(i)].normal;
-            out[i].film = h[size_t(i)].film_id;
-        }
-        return n;
-    }
-
-private:
-    const geometry::AnalyticCluster& m_c;
-};
-
-}  // namespace
-
 BuiltScene::BuiltScene() = default;
 BuiltScene::~BuiltScene() = default;
 BuiltScene::BuiltScene(BuiltScene&&) noexcept = default;
 
 FilmScene BuiltScene::scene() const {
     FilmScene fs;
-    fs.tracer = tracer.get();
+    fs.tracer = &tracer->tracer();
     fs.environment = environment.get();
     const thickness::ThicknessField* f = field.get();
     const std::vector<thickness::BubbleFrame>* frames = &film_frames;
@@ -91,19 +67,7 @@ geometry::ClusterOptions cluster_options(const ClusterSettings& c) {
 
 /// Everything of build_scene after the cluster: tracer, environment, field, film frames.
 void finish_scene(const SceneSettings& s, BuiltScene& b) {
-    if (const auto* a = b.cluster->as_analytic()) {
-        b.analytic = std::make_unique<ClusterFilms>(*a);
-    } else {
-        const geometry::TriangleMesh t = b.cluster->tessellate(0);
-        auto m = std::make_unique<FilmMesh>();
-        for (const auto& p : t.positions) m->positions.emplace_back(float(p.x), float(p.y), float(p.z));
-        for (const auto& n : t.normals) m->normals.emplace_back(float(n.x), float(n.y), float(n.z));
-        for (const auto& tri : t.triangles)
-            for (int i : tri) m->indices.push_back(std::uint32_t(i));
-        m->film_of_triangle = t.triangle_film;
-        b.mesh = std::move(m);
-    }
-    b.tracer = std::make_unique<RayTracer>(b.analytic.get(), b.mesh.get());
+    b.tracer = std::make_unique<ClusterTracer>(*b.cluster);
     b.environment = s.environment_type == "room" ? make_room(s.room) : make_latlong(s.latlong);
     b.field = std::make_unique<thickness::ThicknessField>(s.thickness);
 }

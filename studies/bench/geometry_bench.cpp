@@ -1,5 +1,8 @@
-// Speed of the cluster queries the renderer and the thickness tools make: building a cluster,
-// all hits / the first hit along a ray, one film's intersection, one thickness evaluation.
+// Speed of the cluster queries the renderer and the thickness tools make: building a cluster and
+// its Embree tracer (render/cluster_tracer.h), all hits / the first hit along a ray, one film's
+// intersection, one thickness evaluation. (These benchmarks also measured the hand-written
+// bounding-volume hierarchy the geometry code once had beside Embree; it was slower on the
+// renderer's query and was removed: docs/cluster.md, "Ray queries".)
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -7,6 +10,7 @@
 
 #include "geometry/cluster_factory.h"
 #include "geometry/polytope.h"
+#include "render/cluster_tracer.h"
 #include "thickness/thickness_field.h"
 
 using namespace plateau;
@@ -34,13 +38,23 @@ void BM_BuildCluster(benchmark::State& state, const char* name) {
     for (auto _ : state) benchmark::DoNotOptimize(make_cluster(name));
 }
 
-void BM_IntersectAll(benchmark::State& state, const char* name) {
+void BM_BuildTracer(benchmark::State& state, const char* name) {
     const auto c = make_cluster(name);
+    for (auto _ : state) {
+        const render::ClusterTracer tracer(*c);
+        benchmark::DoNotOptimize(tracer.tracer().bounds());
+    }
+}
+
+void BM_AllHits(benchmark::State& state, const char* name) {
+    const auto c = make_cluster(name);
+    const render::ClusterTracer tracer(*c);
     const auto rays = random_rays(4096);
-    std::vector<Hit> hits;
+    std::vector<render::SurfaceHit> hits;
     size_t i = 0, total = 0;
     for (auto _ : state) {
-        c->intersect_all(rays[i++ & 4095], 0, 1e30, hits);
+        const Ray& r = rays[i++ & 4095];
+        tracer.all_hits(r.origin, r.direction, 0, 1e30, hits);
         total += hits.size();
         benchmark::DoNotOptimize(hits.data());
     }
@@ -48,11 +62,16 @@ void BM_IntersectAll(benchmark::State& state, const char* name) {
         benchmark::Counter(static_cast<double>(total) / static_cast<double>(state.iterations()));
 }
 
-void BM_IntersectFirst(benchmark::State& state, const char* name) {
+void BM_FirstHit(benchmark::State& state, const char* name) {
     const auto c = make_cluster(name);
+    const render::ClusterTracer tracer(*c);
     const auto rays = random_rays(4096);
+    render::SurfaceHit hit;
     size_t i = 0;
-    for (auto _ : state) benchmark::DoNotOptimize(c->intersect_first(rays[i++ & 4095], 0, 1e30));
+    for (auto _ : state) {
+        const Ray& r = rays[i++ & 4095];
+        benchmark::DoNotOptimize(tracer.first_hit(r.origin, r.direction, 0, 1e30, hit));
+    }
 }
 
 // One film's routine, as an Embree user-geometry callback would call it for a candidate film.
@@ -86,10 +105,14 @@ void BM_ThicknessAtHit(benchmark::State& state) {
 BENCHMARK_CAPTURE(BM_BuildCluster, 120cell, "120cell")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BuildCluster, evolver, PLATEAU_DATA_DIR "/evolver/double_bubble_equal.off")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_IntersectAll, 120cell, "120cell");
-BENCHMARK_CAPTURE(BM_IntersectAll, hypercube, "8cell");
-BENCHMARK_CAPTURE(BM_IntersectAll, double_bubble, "double-bubble:0.5");
-BENCHMARK_CAPTURE(BM_IntersectFirst, 120cell, "120cell");
-BENCHMARK_CAPTURE(BM_IntersectAll, evolver, PLATEAU_DATA_DIR "/evolver/double_bubble_equal.off");
+BENCHMARK_CAPTURE(BM_BuildTracer, 120cell, "120cell")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BuildTracer, evolver, PLATEAU_DATA_DIR "/evolver/double_bubble_equal.off")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_AllHits, 120cell, "120cell");
+BENCHMARK_CAPTURE(BM_AllHits, hypercube, "8cell");
+BENCHMARK_CAPTURE(BM_AllHits, double_bubble, "double-bubble:0.5");
+BENCHMARK_CAPTURE(BM_AllHits, evolver, PLATEAU_DATA_DIR "/evolver/double_bubble_equal.off");
+BENCHMARK_CAPTURE(BM_FirstHit, 120cell, "120cell");
+BENCHMARK_CAPTURE(BM_FirstHit, evolver, PLATEAU_DATA_DIR "/evolver/double_bubble_equal.off");
 BENCHMARK(BM_IntersectOneFilm);
 BENCHMARK(BM_ThicknessAtHit);

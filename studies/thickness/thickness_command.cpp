@@ -13,6 +13,7 @@
 #include "common/parse.h"
 #include "common/version.h"
 #include "io/image_io.h"
+#include "render/cluster_tracer.h"
 #include "thickness/thickness_field.h"
 
 namespace plateau::cli {
@@ -65,14 +66,14 @@ int run_thickness(const ThicknessOptions& o) {
         frames[f] = thickness::bubble_frame(c->film_bubble(static_cast<int>(f)).bounds, field.params().up);
 
     io::FloatImage img(width, height, {"thickness_nm", "A", "Z", "film_id", "region_front", "region_back", "hits"});
-    std::vector<geometry::Hit> hits;
+    const render::ClusterTracer tracer(*c);
+    std::vector<render::SurfaceHit> hits;
     size_t covered = 0;
     double tmin = 1e300, tmax = -1e300, tsum = 0;
     for (int py = 0; py < height; ++py)
         for (int px = 0; px < width; ++px) {
             const double u = (2 * (px + 0.5) / width - 1) * th * aspect, v = (1 - 2 * (py + 0.5) / height) * th;
-            const geometry::Ray ray{eye, (fwd + u * right + v * cam_up).normalized()};
-            c->intersect_all(ray, 0, 1e30, hits);
+            tracer.all_hits(eye, (fwd + u * right + v * cam_up).normalized(), 0, 1e30, hits);
             float* pix = &img.at(px, py, 0);
             pix[6] = static_cast<float>(hits.size());
             if (hits.empty()) {
@@ -83,13 +84,14 @@ int run_thickness(const ThicknessOptions& o) {
                 continue;
             }
             const auto& h = hits.front();
-            const double t = field.thickness_nm(h.film_id, h.position, frames[h.film_id]);
+            const auto& film = c->films()[static_cast<size_t>(h.film)];
+            const double t = field.thickness_nm(h.film, h.position, frames[static_cast<size_t>(h.film)]);
             pix[0] = static_cast<float>(t);
             pix[1] = 1;
             pix[2] = static_cast<float>(h.t);
-            pix[3] = static_cast<float>(h.film_id);
-            pix[4] = static_cast<float>(h.region_front);
-            pix[5] = static_cast<float>(h.region_back);
+            pix[3] = static_cast<float>(h.film);
+            pix[4] = static_cast<float>(film.region_front);
+            pix[5] = static_cast<float>(film.region_back);
             ++covered;
             tmin = std::min(tmin, t);
             tmax = std::max(tmax, t);

@@ -1,5 +1,6 @@
-// Ray queries: the BVH-accelerated intersection routines against brute force over every film's
-// whole sphere or plane with the nearest-cell-centre test over all cells.
+// Ray queries: every hit and the first hit through the Embree tracer (render/cluster_tracer.h,
+// which calls the clusters' exact per-film routines) against brute force over every film's whole
+// sphere or plane with the nearest-cell-centre test over all cells.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,8 +10,11 @@
 #include "geometry/bubbles.h"
 #include "geometry/cluster_factory.h"
 #include "geometry/polytope.h"
+#include "render/cluster_tracer.h"
 
 using namespace plateau::geometry;
+using plateau::render::ClusterTracer;
+using plateau::render::SurfaceHit;
 
 namespace {
 
@@ -63,7 +67,8 @@ void check_against_brute_force(const PolytopeCluster& c, int rays, unsigned seed
     std::uniform_real_distribution<double> u(-1, 1);
     const Vec3 centre = c.bounds().center();
     const double R = 0.5 * c.bounds().size().length();
-    std::vector<Hit> hits;
+    const ClusterTracer tracer(c);
+    std::vector<SurfaceHit> hits;
     std::vector<BruteHit> brute;
     for (int i = 0; i < rays; ++i) {
         Vec3 dir;
@@ -74,23 +79,24 @@ void check_against_brute_force(const PolytopeCluster& c, int rays, unsigned seed
         const Ray ray{origin, 0.37 * (target - origin)};  // not unit length on purpose
         if (!brute_force(c, ray, brute)) continue;
         ++decided;
-        c.intersect_all(ray, 0, 1e30, hits);
+        tracer.all_hits(ray.origin, ray.direction, 0, 1e30, hits);
         ASSERT_EQ(hits.size(), brute.size()) << "ray " << i;
         for (size_t k = 0; k < hits.size(); ++k) {
-            EXPECT_EQ(hits[k].film_id, brute[k].film) << "ray " << i << " hit " << k;
+            EXPECT_EQ(hits[k].film, brute[k].film) << "ray " << i << " hit " << k;
             EXPECT_NEAR(hits[k].t, brute[k].t, 1e-9 * (1 + brute[k].t));
             EXPECT_NEAR(hits[k].normal.length(), 1, 1e-12);
             EXPECT_NEAR((hits[k].position - (ray.origin + hits[k].t * ray.direction)).length(), 0, 1e-12);
-            const auto& f = c.films()[hits[k].film_id];
-            EXPECT_EQ(hits[k].region_front, f.region_front);
-            EXPECT_EQ(hits[k].region_back, f.region_back);
+            // The normal is the film's, pointing from its front region into its back region.
+            const Vec3 n = c.film_surface(hits[k].film).normal_at(hits[k].position).normalized();
+            EXPECT_NEAR((hits[k].normal - n).length(), 0, 1e-12);
+            EXPECT_EQ(hits[k].geometric_normal, hits[k].normal);
         }
         total_hits += hits.size();
-        const auto first = c.intersect_first(ray, 0, 1e30);
-        ASSERT_EQ(first.has_value(), !brute.empty());
-        if (first) {
-            EXPECT_EQ(first->film_id, brute[0].film);
-            EXPECT_NEAR(first->t, brute[0].t, 1e-9 * (1 + brute[0].t));
+        SurfaceHit first;
+        ASSERT_EQ(tracer.first_hit(ray.origin, ray.direction, 0, 1e30, first), !brute.empty());
+        if (!brute.empty()) {
+            EXPECT_EQ(first.film, brute[0].film);
+            EXPECT_NEAR(first.t, brute[0].t, 1e-9 * (1 + brute[0].t));
         }
         // The per-film routine the renderer's user geometry calls agrees too.
         for (const auto& b : brute) {
@@ -150,31 +156,33 @@ TEST(Intersect, FilmBoundsContainTheirFilms) {
 // bubble 1, the flat interface at the middle, outer cap of bubble 2.
 TEST(Intersect, RayAlongTheDoubleBubbleAxisCrossesThreeFilms) {
     const auto c = BubbleCluster::double_bubble(1.0);
-    std::vector<Hit> hits;
-    c->intersect_all({{-5, 0, 0}, {1, 0, 0}}, 0, 100, hits);
+    const ClusterTracer tracer(*c);
+    std::vector<SurfaceHit> hits;
+    tracer.all_hits({-5, 0, 0}, {1, 0, 0}, 0, 100, hits);
     ASSERT_EQ(hits.size(), 3u);
     EXPECT_NEAR(hits[0].t, 4, 1e-12);
     EXPECT_NEAR(hits[1].t, 5, 1e-12);
     EXPECT_NEAR(hits[2].t, 6, 1e-12);
-    EXPECT_EQ(hits[0].film_id, 0);
-    EXPECT_EQ(hits[1].film_id, 2);
-    EXPECT_EQ(hits[2].film_id, 1);
+    EXPECT_EQ(hits[0].film, 0);
+    EXPECT_EQ(hits[1].film, 2);
+    EXPECT_EQ(hits[2].film, 1);
     // Normals point out of region_front: outward on the outer caps; region 2 → 1 (−x) inside.
     EXPECT_NEAR(hits[0].normal.x, -1, 1e-12);
     EXPECT_NEAR(hits[1].normal.x, -1, 1e-12);
-    EXPECT_EQ(hits[1].region_front, 2);
+    EXPECT_EQ(c->films()[static_cast<size_t>(hits[1].film)].region_front, 2);
     EXPECT_NEAR(hits[2].normal.x, 1, 1e-12);
-    const auto first = c->intersect_first({{-5, 0, 0}, {1, 0, 0}}, 4.5, 100);
-    ASSERT_TRUE(first);
-    EXPECT_EQ(first->film_id, 2);
+    SurfaceHit first;
+    ASSERT_TRUE(tracer.first_hit({-5, 0, 0}, {1, 0, 0}, 4.5, 100, first));
+    EXPECT_EQ(first.film, 2);
     // A ray that passes the junction ring outside misses.
-    EXPECT_FALSE(c->intersect_first({{-5, 2, 0}, {1, 0, 0}}, 0, 100));
+    EXPECT_FALSE(tracer.first_hit({-5, 2, 0}, {1, 0, 0}, 0, 100, first));
 }
 
 TEST(Intersect, SingleBubbleIsHitTwice) {
     const auto c = BubbleCluster::single();
-    std::vector<Hit> hits;
-    c->intersect_all({{0, 0, -3}, {0, 0, 2}}, 0, 10, hits);
+    const ClusterTracer tracer(*c);
+    std::vector<SurfaceHit> hits;
+    tracer.all_hits({0, 0, -3}, {0, 0, 2}, 0, 10, hits);
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_NEAR(hits[0].t, 1, 1e-15);
     EXPECT_NEAR(hits[1].t, 2, 1e-15);

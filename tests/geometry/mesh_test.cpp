@@ -12,6 +12,7 @@
 #include "geometry/cluster_factory.h"
 #include "geometry/mesh_io.h"
 #include "geometry/polytope.h"
+#include "render/cluster_tracer.h"
 #include "support/error_of.h"
 
 using namespace plateau;
@@ -103,10 +104,11 @@ TEST(EvolverMesh, ShadingNormalsAreInterpolatedAndPointOutOfFront) {
             EXPECT_GT(m.normals[v].dot(m.positions[v] - mid), 0);
         }
     // A ray hit carries an interpolated normal that differs from the flat one but not by much.
-    const auto h = c->intersect_first({mid + Vec3(0.13, 0.05, -3), {0, 0, 1}}, 0, 10);
-    ASSERT_TRUE(h);
-    EXPECT_GT(h->normal.dot(h->geometric_normal), 0.99);
-    EXPECT_NE(h->normal, h->geometric_normal);
+    const render::ClusterTracer tracer(*c);
+    render::SurfaceHit h;
+    ASSERT_TRUE(tracer.first_hit(mid + Vec3(0.13, 0.05, -3), {0, 0, 1}, 0, 10, h));
+    EXPECT_GT(h.normal.dot(h.geometric_normal), 0.99);
+    EXPECT_NE(h.normal, h.geometric_normal);
 }
 
 // Tessellated polytopes as meshes: the mesh topology code finds the polytope's films, borders

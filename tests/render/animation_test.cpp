@@ -6,6 +6,7 @@
 #include "geometry/cluster.h"
 #include "geometry/polytope.h"
 #include "geometry/vec4.h"
+#include "render/cluster_tracer.h"
 #include "render/scene.h"
 
 using namespace plateau;
@@ -33,14 +34,14 @@ TEST(Animation, FilmsKeepTheirThicknessPatternAsTheyMove) {
     double worst = 0;
     for (int k = 0; k < 400; ++k) {
         const V3d o(3 * std::cos(0.3 * k), 0.9 * std::sin(0.17 * k), 3 * std::sin(0.3 * k));
-        const auto hit = f0.cluster->intersect_first({o, -o}, 1e-9, 1e9);
-        if (!hit) continue;
-        const geometry::Vec4 x = geometry::inverse_stereographic(place.to_local(hit->position));
+        SurfaceHit hit;
+        if (!f0.tracer->first_hit(o, -o, 1e-9, 1e9, hit)) continue;
+        const geometry::Vec4 x = geometry::inverse_stereographic(place.to_local(hit.position));
         const V3d p3 = place.to_world(geometry::stereographic((fwd * x).normalized()));
         // Find the film of frame 3 that contains p3: the one whose cells are the same pair.
         const auto* c0 = dynamic_cast<const geometry::PolytopeCluster*>(f0.cluster.get());
         const auto* c3 = dynamic_cast<const geometry::PolytopeCluster*>(f3.cluster.get());
-        const auto& film0 = c0->films()[size_t(hit->film_id)];
+        const auto& film0 = c0->films()[size_t(hit.film)];
         const std::pair cells0{
             std::min(c0->region_cells()[size_t(film0.region_front)], c0->region_cells()[size_t(film0.region_back)]),
             std::max(c0->region_cells()[size_t(film0.region_front)], c0->region_cells()[size_t(film0.region_back)])};
@@ -54,7 +55,7 @@ TEST(Animation, FilmsKeepTheirThicknessPatternAsTheyMove) {
         }
         ASSERT_GE(film3, 0);
         EXPECT_TRUE(c3->film_contains(film3, p3));
-        worst = std::max(worst, std::abs(t3(film3, p3) - t0(hit->film_id, hit->position)));
+        worst = std::max(worst, std::abs(t3(film3, p3) - t0(hit.film, hit.position)));
         ++checked;
     }
     EXPECT_GT(checked, 100);
@@ -70,9 +71,8 @@ TEST(Animation, DriftMovesThePatternDown) {
     af.reference = &f0;
     const BuiltScene f5 = build_scene(s, af);
     // The pattern seen at p in frame 5 is the one that was 0.05 higher in frame 0.
-    const auto hit = f0.cluster->intersect_first({{0.1, 0.2, 3}, {0, 0, -1}}, 1e-9, 1e9);
-    ASSERT_TRUE(hit);
-    const V3d p = hit->position;
-    EXPECT_NEAR(f5.scene().thickness_nm(hit->film_id, p), f0.scene().thickness_nm(hit->film_id, p + V3d(0, 0.05, 0)),
-                1e-9);
+    SurfaceHit hit;
+    ASSERT_TRUE(f0.tracer->first_hit({0.1, 0.2, 3}, {0, 0, -1}, 1e-9, 1e9, hit));
+    const V3d p = hit.position;
+    EXPECT_NEAR(f5.scene().thickness_nm(hit.film, p), f0.scene().thickness_nm(hit.film, p + V3d(0, 0.05, 0)), 1e-9);
 }

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <numbers>
 #include <random>
 
 using namespace plateau::render;
@@ -94,4 +96,50 @@ TEST(RayTracer, MeshHitsCarryFilmIdsAndSharedEdgesCountOnce) {
     EXPECT_NEAR(hits[0].normal.z, 1.0, 1e-12);
     rt.all_hits({0.25, 0.75, -1}, {0, 0, 1}, 0, 1e30, hits);
     EXPECT_EQ(hits.size(), 2u);
+}
+
+TEST(RayTracer, FirstHitIsTheNearestOfAllHits) {
+    // The closest-hit traversal against the all-hits traversal, for analytic films and for a
+    // mesh (a tessellated sphere), on random rays that cross, graze and miss them.
+    Spheres sp;
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 30; ++i) sp.s.push_back({{u(rng), u(rng), u(rng)}, 0.1 + 0.4 * std::abs(u(rng))});
+    FilmMesh m;
+    const int nt = 24, np = 48;
+    for (int i = 0; i <= nt; ++i)
+        for (int j = 0; j < np; ++j) {
+            const double th = std::numbers::pi * i / nt, ph = 2 * std::numbers::pi * j / np;
+            const Imath::V3f p(float(std::sin(th) * std::cos(ph)), float(std::sin(th) * std::sin(ph)),
+                               float(std::cos(th)));
+            m.positions.push_back(p);
+            m.normals.push_back(p);
+        }
+    for (int i = 0; i < nt; ++i)
+        for (int j = 0; j < np; ++j) {
+            const std::uint32_t a = std::uint32_t(i * np + j), b = std::uint32_t(i * np + (j + 1) % np);
+            const std::uint32_t c = a + np, d = b + np;
+            m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
+            m.film_of_triangle.insert(m.film_of_triangle.end(), {i, i});
+        }
+    for (const bool mesh : {false, true}) {
+        RayTracer rt(mesh ? nullptr : &sp, mesh ? &m : nullptr);
+        std::vector<SurfaceHit> hits;
+        int crossed = 0;
+        for (int k = 0; k < 2000; ++k) {
+            const V3d o(u(rng) * 4, u(rng) * 4, 4);
+            const V3d d = (V3d(u(rng), u(rng), u(rng)) - o).normalized();
+            const double tmin = k % 3 == 0 ? 3.5 : 0.0;
+            rt.all_hits(o, d, tmin, 1e30, hits);
+            SurfaceHit first;
+            ASSERT_EQ(rt.first_hit(o, d, tmin, 1e30, first), !hits.empty()) << k;
+            if (hits.empty()) continue;
+            ++crossed;
+            EXPECT_EQ(first.t, hits.front().t) << k;
+            EXPECT_EQ(first.film, hits.front().film) << k;
+            EXPECT_EQ(first.normal, hits.front().normal) << k;
+            EXPECT_NEAR(first.geometric_normal.length(), 1, 1e-6);
+        }
+        EXPECT_GT(crossed, 500) << (mesh ? "mesh" : "spheres");
+    }
 }

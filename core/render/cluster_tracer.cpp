@@ -1,0 +1,54 @@
+#include "render/cluster_tracer.h"
+
+#include <array>
+
+#include "geometry/cluster.h"
+
+namespace plateau::render {
+
+namespace {
+
+using Imath::V3d;
+
+class ClusterFilms final : public AnalyticFilms {
+public:
+    explicit ClusterFilms(const geometry::AnalyticCluster& c) : m_c(c) {}
+    size_t count() const override { return m_c.films().size(); }
+    Imath::Box3d bounds(size_t film) const override { return m_c.film_bounds(int(film)); }
+    int intersect(size_t film, const V3d& o, const V3d& d, double tmin, double tmax, SurfaceHit out[2]) const override {
+        std::array<geometry::Hit, 2> h;
+        const int n = m_c.intersect_film_all(int(film), geometry::Ray{o, d}, tmin, tmax, h);
+        for (int i = 0; i < n; ++i) {
+            out[i].t = h[size_t(i)].t;
+            out[i].position = h[size_t(i)].position;
+            out[i].normal = h[size_t(i)].normal;
+            out[i].film = h[size_t(i)].film_id;
+        }
+        return n;
+    }
+
+private:
+    const geometry::AnalyticCluster& m_c;
+};
+
+}  // namespace
+
+ClusterTracer::ClusterTracer(const geometry::Cluster& cluster) {
+    if (const auto* a = cluster.as_analytic()) {
+        m_analytic = std::make_unique<ClusterFilms>(*a);
+    } else {
+        const geometry::TriangleMesh t = cluster.tessellate(0);
+        auto m = std::make_unique<FilmMesh>();
+        for (const auto& p : t.positions) m->positions.emplace_back(float(p.x), float(p.y), float(p.z));
+        for (const auto& n : t.normals) m->normals.emplace_back(float(n.x), float(n.y), float(n.z));
+        for (const auto& tri : t.triangles)
+            for (int i : tri) m->indices.push_back(std::uint32_t(i));
+        m->film_of_triangle = t.triangle_film;
+        m_mesh = std::move(m);
+    }
+    m_tracer = std::make_unique<RayTracer>(m_analytic.get(), m_mesh.get());
+}
+
+ClusterTracer::~ClusterTracer() = default;
+
+}  // namespace plateau::render
