@@ -14,6 +14,7 @@
 #include "optics/thin_film.h"
 #include "spectral/per_film.h"
 #include "spectral/scheme_factory.h"
+#include "spectral/table_cache.h"
 
 namespace plateau::spectral {
 
@@ -76,7 +77,7 @@ public:
     explicit IncoherentScheme(const SchemeOptions& o) : PerFilmScheme(o), m_ref(o) {
         // A dispersive index: the 1 nm integrals of the incoherent Rs, Rp tabulated over cos θi
         // (4097 knots, linear; the incoherent limit has no thickness dependence).
-        if (!m_ref.nodes.constant_ior)
+        if (!m_ref.nodes.constant_ior())
             for (int j = 0; j < kCos; ++j)
                 m_table.push_back(exact_sp(m_ref, 0.0, double(j) / (kCos - 1), {0.0, false}));
     }
@@ -140,10 +141,9 @@ protected:
         for (int c = 0; c < 3; ++c) {
             if (m_constant && c > 0) break;
             const double n = m_n[c];
-            const double cos_t = optics::cos_refracted(cos_i, n);
-            const double rs = (cos_i - n * cos_t) / (cos_i + n * cos_t), rp = (n * cos_i - cos_t) / (n * cos_i + cos_t);
-            const double u = incoherent ? 0.0 : 2.0 * n * cos_t * d;
-            const double qs = rs * rs, qp = rp * rp;
+            const auto r = optics::fresnel_amplitudes(cos_i, n);
+            const double u = incoherent ? 0.0 : optics::optical_path_per_nm(cos_i, n) * d;
+            const double qs = r.r_s * r.r_s, qp = r.r_p * r.r_p;
             double ss[3] = {0, 0, 0}, sp[3] = {0, 0, 0};
             if (u > 0) {
                 // Σ q^m C(m u) for s and p together: one table look-up per term.
@@ -221,6 +221,21 @@ struct TransformTable {
         double a[4][3];  ///< C(t) = a0 + t (a1 + t (a2 + t a3)) per channel
     };
     std::vector<Interval> intervals;
+    TransformTable() = default;
+    static TableCodec<TransformTable> codec() {
+        return {[](const TransformTable& t) {
+                    TableWriter w;
+                    w.vector(t.intervals);
+                    return std::move(w).bytes();
+                },
+                [](std::span<const char> bytes) -> std::shared_ptr<const TransformTable> {
+                    TableReader r(bytes);
+                    auto t = std::make_shared<TransformTable>();
+                    t->intervals = r.vector<Interval>();
+                    const size_t n = static_cast<size_t>(kMax / kStep) + 2;
+                    return r.ok() && t->intervals.size() == n - 1 ? t : nullptr;
+                }};
+    }
     explicit TransformTable(const SchemeOptions& o) {
         const colour::Colorimeter ref(o.observer, o.illuminant);
         const size_t n = static_cast<size_t>(kMax / kStep) + 2;
@@ -269,16 +284,17 @@ struct TransformTable {
     }
 };
 
-/// Tables are built once per (observer, illuminant) and shared.
+/// Tables are built once per process for their key and shared (spectral/table_cache.h).
 template <class Table>
-std::shared_ptr<const Table> shared_table(const std::string& key, const std::function<std::shared_ptr<Table>()>& make) {
-    static std::mutex mutex;
-    static std::map<std::string, std::weak_ptr<const Table>> cache;
-    std::lock_guard<std::mutex> lock(mutex);
-    if (auto p = cache[key].lock()) return p;
-    std::shared_ptr<const Table> t = make();
-    cache[key] = t;
-    return t;
+std::shared_ptr<const Table> shared_table(const std::string& key, const std::string& what,
+                                          const std::function<std::shared_ptr<Table>()>& make) {
+    return cached_table<Table>(
+        key, what, [&] { return std::shared_ptr<const Table>(make()); }, Table::codec());
+}
+
+/// The options a table depends on, for a progress line: "D65, CIE 1931 2 Degree Standard Observer, n = 1.33".
+std::string options_text(const SchemeOptions& o) {
+    return o.illuminant.name() + ", " + colour::to_string(o.observer) + ", n = " + o.ior.to_string();
 }
 
 std::string options_key(const SchemeOptions& o) {
@@ -289,8 +305,10 @@ class FourierTableScheme final : public FourierSchemeBase {
 public:
     explicit FourierTableScheme(const SchemeOptions& o)
         : FourierSchemeBase(o),
-          m_table(shared_table<TransformTable>(colour::to_string(o.observer) + "|" + o.illuminant.name(),
-                                               [&] { return std::make_shared<TransformTable>(o); })) {}
+          m_table(shared_table<TransformTable>(
+              colour::to_string(o.observer) + "|" + o.illuminant.name(),
+              "the fourier-table transforms (" + o.illuminant.name() + ", " + colour::to_string(o.observer) + ")",
+              [&] { return std::make_shared<TransformTable>(o); })) {}
     std::string name() const override { return "fourier-table"; }
     FilmColourSP film_sp(double d, double cos_i) const override {
         const TransformTable& t = *m_table;
@@ -328,8 +346,38 @@ struct LutTable {
     double n0 = 1.33;
     std::vector<float> cells;        ///< [j][i][6]: Rs X,Y,Z, Rp X,Y,Z
     std::vector<double> incoherent;  ///< [j][6]
+    LutTable() = default;
+    static TableCodec<LutTable> codec() {
+        return {[](const LutTable& t) {
+                    TableWriter w;
+                    w.value(t.spec.du_nm);
+                    w.value(t.spec.u_max_nm);
+                    w.value(t.spec.n_cos);
+                    w.value(static_cast<std::uint64_t>(t.nu));
+                    w.value(t.n0);
+                    w.vector(t.cells);
+                    w.vector(t.incoherent);
+                    return std::move(w).bytes();
+                },
+                [](std::span<const char> bytes) -> std::shared_ptr<const LutTable> {
+                    TableReader r(bytes);
+                    auto t = std::make_shared<LutTable>();
+                    t->spec.du_nm = r.value<double>();
+                    t->spec.u_max_nm = r.value<double>();
+                    t->spec.n_cos = r.value<int>();
+                    t->nu = static_cast<size_t>(r.value<std::uint64_t>());
+                    t->n0 = r.value<double>();
+                    t->cells = r.vector<float>();
+                    t->incoherent = r.vector<double>();
+                    const size_t nc = static_cast<size_t>(t->spec.n_cos);
+                    return r.ok() && t->nu >= 2 && nc >= 2 && t->cells.size() == nc * t->nu * 6 &&
+                                   t->incoherent.size() == nc * 6
+                               ? t
+                               : nullptr;
+                }};
+    }
     LutTable(const SchemeOptions& o, LutSpec s) : spec(s) {
-        n0 = o.ior(550.0);
+        n0 = optics::FilmModel(o.ior).table_index();
         nu = static_cast<size_t>(std::llround(s.u_max_nm / s.du_nm)) + 1;
         const size_t nc = static_cast<size_t>(s.n_cos);
         cells.assign(nc * nu * 6, 0.0f);
@@ -340,7 +388,7 @@ struct LutTable {
             tbb::parallel_for(size_t(0), nc, [&](size_t j) {
                 const double w = static_cast<double>(j) / static_cast<double>(nc - 1);
                 const double ci = w * w;
-                const double path = 2.0 * n0 * optics::cos_refracted(ci, n0);  // u per nm of thickness
+                const double path = optics::optical_path_per_nm(ci, n0);  // u per nm of thickness
                 for (size_t i = 0; i < nu; ++i) {
                     const double d = path > 0 ? static_cast<double>(i) * s.du_nm / path : 0.0;
                     const FilmColourSP c = exact_sp(ref, d, ci, {});
@@ -363,9 +411,15 @@ struct LutTable {
 class LutScheme final : public PerFilmScheme {
 public:
     LutScheme(const SchemeOptions& o, LutSpec s, std::string name) : PerFilmScheme(o), m_name(std::move(name)) {
-        char key[128];
-        std::snprintf(key, sizeof key, "|%g|%d|%g", s.du_nm, s.n_cos, s.u_max_nm);
-        m_table = shared_table<LutTable>(options_key(o) + key, [&] { return std::make_shared<LutTable>(o, s); });
+        // Every parameter in full: %g would let u_max 123456.7 and 123457 share a table.
+        std::string key = options_key(o);
+        for (const std::string& part : {format_shortest(s.du_nm), std::to_string(s.n_cos), format_shortest(s.u_max_nm)})
+            key.append("|").append(part);
+        m_table = shared_table<LutTable>(key,
+                                         "the " + m_name + " table (" + options_text(o) + "; " +
+                                             std::to_string(std::llround(s.u_max_nm / s.du_nm) + 1) + " x " +
+                                             std::to_string(s.n_cos) + " cells)",
+                                         [&] { return std::make_shared<LutTable>(o, s); });
     }
     std::string name() const override { return m_name; }
 
@@ -373,7 +427,7 @@ public:
         const LutTable& L = *m_table;
         cos_i = std::clamp(cos_i, 0.0, 1.0);
         d = std::max(d, 0.0);
-        const double u = 2.0 * L.n0 * optics::cos_refracted(cos_i, L.n0) * d;
+        const double u = optics::optical_path_per_nm(cos_i, L.n0) * d;
         // Catmull–Rom in u (R is even in u: mirror below 0; clamp at the top) and in √cos θi
         // (clamped at both ends).
         const double y = std::sqrt(cos_i) * (L.spec.n_cos - 1);
@@ -532,14 +586,8 @@ std::vector<GaussianLobe> fit_lobes(const std::vector<double>& x, const std::vec
 
 }  // namespace
 
-std::array<std::vector<GaussianLobe>, 3> fit_weighted_cmfs(const SchemeOptions& o) {
-    static std::mutex mutex;
-    static std::map<std::string, std::array<std::vector<GaussianLobe>, 3>> cache;
-    const std::string key = colour::to_string(o.observer) + "|" + o.illuminant.name();
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (auto it = cache.find(key); it != cache.end()) return it->second;
-    }
+namespace {
+std::array<std::vector<GaussianLobe>, 3> fit_weighted_cmfs_now(const SchemeOptions& o) {
     const colour::Colorimeter ref(o.observer, o.illuminant);
     std::vector<double> x;
     for (double l : ref.wavelengths_nm()) x.push_back(1.0 / l);
@@ -561,34 +609,40 @@ std::array<std::vector<GaussianLobe>, 3> fit_weighted_cmfs(const SchemeOptions& 
         for (auto& e : g) e.amplitude *= ref.white()[c] / total;
         out[c] = g;
     }
-    std::lock_guard<std::mutex> lock(mutex);
-    cache[key] = out;
     return out;
 }
+}  // namespace
 
-std::unique_ptr<Scheme> make_per_film_scheme(std::string_view spec, const SchemeOptions& o, std::string_view what) {
-    if (spec == "incoherent") return std::make_unique<IncoherentScheme>(o);
-    if (spec == "fourier") return std::make_unique<FourierGaussianScheme>(o);
-    if (spec == "fourier-table") return std::make_unique<FourierTableScheme>(o);
-    if (spec == "lut") return std::make_unique<LutScheme>(o, LutSpec{}, "lut");
-    if (spec.starts_with("lut:")) {
-        const auto v = parse_double_list(spec.substr(4), std::string(what) + " (lut:DU,NCOS,UMAX)");
-        if (v.size() != 3)
-            throw Error(std::string(what) + ": '" + std::string(spec) + "': expected lut:DU,NCOS,UMAX (3 numbers)");
-        LutSpec s{v[0], v[2], static_cast<int>(v[1])};
-        if (!(s.du_nm >= 0.25 && s.du_nm <= 1000))
-            throw Error(std::string(what) + ": '" + std::string(spec) + "': DU must be in [0.25, 1000] nm");
-        if (!(v[1] >= 2 && v[1] <= 4097 && v[1] == std::floor(v[1])))
-            throw Error(std::string(what) + ": '" + std::string(spec) + "': NCOS must be an integer in [2, 4097]");
-        if (!(s.u_max_nm >= s.du_nm && s.u_max_nm <= 2e6 && s.u_max_nm / s.du_nm * s.n_cos <= 5e7))
-            throw Error(std::string(what) + ": '" + std::string(spec) +
-                        "': UMAX must be in [DU, 2e6] nm with at most 5e7 table cells");
-        return std::make_unique<LutScheme>(
-            o, s,
-            "lut:" + format_shortest(s.du_nm) + "," + std::to_string(s.n_cos) + "," + format_shortest(s.u_max_nm));
-    }
-    if (spec.starts_with("adaptive")) return make_adaptive_scheme(spec, o, what);
-    return nullptr;
+std::array<std::vector<GaussianLobe>, 3> fit_weighted_cmfs(const SchemeOptions& o) {
+    using Lobes = std::array<std::vector<GaussianLobe>, 3>;
+    return *cached_table<Lobes>(colour::to_string(o.observer) + "|" + o.illuminant.name(),
+                                "the Gaussian fits of the colour-matching functions (" + o.illuminant.name() + ")",
+                                [&] { return std::make_shared<const Lobes>(fit_weighted_cmfs_now(o)); });
+}
+
+std::unique_ptr<Scheme> make_incoherent_scheme(const SchemeName&, const SchemeOptions& o) {
+    return std::make_unique<IncoherentScheme>(o);
+}
+
+std::unique_ptr<Scheme> make_fourier_scheme(const SchemeName&, const SchemeOptions& o) {
+    return std::make_unique<FourierGaussianScheme>(o);
+}
+
+std::unique_ptr<Scheme> make_fourier_table_scheme(const SchemeName&, const SchemeOptions& o) {
+    return std::make_unique<FourierTableScheme>(o);
+}
+
+std::unique_ptr<Scheme> make_lut_scheme(const SchemeName& name, const SchemeOptions& o) {
+    if (!name.has_args) return std::make_unique<LutScheme>(o, LutSpec{}, "lut");
+    const auto v = parse_double_list(name.args, std::string(name.what) + " (lut:DU,NCOS,UMAX)");
+    if (v.size() != 3) name.fail("expected lut:DU,NCOS,UMAX (3 numbers)");
+    LutSpec s{v[0], v[2], static_cast<int>(v[1])};
+    if (!(s.du_nm >= 0.25 && s.du_nm <= 1000)) name.fail("DU must be in [0.25, 1000] nm");
+    if (!(v[1] >= 2 && v[1] <= 4097 && v[1] == std::floor(v[1]))) name.fail("NCOS must be an integer in [2, 4097]");
+    if (!(s.u_max_nm >= s.du_nm && s.u_max_nm <= 2e6 && s.u_max_nm / s.du_nm * s.n_cos <= 5e7))
+        name.fail("UMAX must be in [DU, 2e6] nm with at most 5e7 table cells");
+    return std::make_unique<LutScheme>(
+        o, s, "lut:" + format_shortest(s.du_nm) + "," + std::to_string(s.n_cos) + "," + format_shortest(s.u_max_nm));
 }
 
 }  // namespace plateau::spectral

@@ -1,8 +1,8 @@
 // Speed of the cluster queries the renderer and the thickness tools make: building a cluster and
 // its Embree tracer (render/cluster_tracer.h), all hits / the first hit along a ray, one film's
 // intersection, one thickness evaluation. (These benchmarks also measured the hand-written
-// bounding-volume hierarchy the geometry code once had beside Embree; it was slower on the
-// renderer's query and was removed: docs/cluster.md, "Ray queries".)
+// bounding-volume hierarchy beside Embree for rays; it was slower and answers only nearest-point
+// queries now: docs/cluster.md, "Ray queries: Embree only".)
 #include <benchmark/benchmark.h>
 
 #include <random>

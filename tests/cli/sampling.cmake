@@ -10,7 +10,7 @@ function(plateau_sampling_cli_test name regex)
 endfunction()
 
 plateau_sampling_cli_test(cli.schemes.lists_every_scheme
-  "full.*uniformN.*rgb1.*rgb2.*rgbK.*wavenumberN.*gaussN.*heroN.*incoherent.*fourier.*fourier-table.*lut.*adaptive:TOL.*exit=0"
+  "full.*uniformN.*plainN.*rgb1.*rgb2.*rgbK.*wavenumberN.*gaussN.*heroN.*designed:NAME.*incoherent.*fourier.*fourier-table.*lut.*adaptive:TOL.*exit=0"
   schemes)
 
 plateau_sampling_cli_test(cli.study.sampling_json
@@ -31,6 +31,12 @@ plateau_sampling_cli_test(cli.stress.short_run_is_stable
 
 # Bad options: one clear line naming the option and the value, exit status 2.
 plateau_sampling_cli_test(cli.study.bad_scheme "--schemes: 'bogus': unknown scheme.*exit=2" study sampling --schemes bogus)
+plateau_sampling_cli_test(cli.schemes.markdown_table "^\\| spec \\| family \\| nodes.*\\| `plainN` \\| path \\| N \\|.*exit=0"
+  schemes --markdown)
+# Exact names: a near miss is one error line with the nearest family, not another scheme.
+plateau_sampling_cli_test(cli.study.near_miss_scheme
+  "--schemes: 'gaussian8': unknown scheme \\(did you mean gaussN\\? run 'plateau schemes' for the list\\)\nexit=2"
+  study sampling --schemes gaussian8)
 plateau_sampling_cli_test(cli.study.bad_hero "--schemes \\(heroN\\).*exit=2" study sampling --schemes hero0)
 plateau_sampling_cli_test(cli.study.bad_tolerance "TOL must be in.*exit=2" study sampling --schemes adaptive:0)
 plateau_sampling_cli_test(cli.study.bad_lut "lut:DU,NCOS,UMAX.*exit=2" study sampling --schemes lut:1,2)

@@ -101,7 +101,7 @@ TEST(Study, IndependentClaimsAtNormalIncidenceReproduce) {
     // here with one criterion for all (ΔE00 ≥ 0.5, the level of the rgb2 claim) and checked
     // within ±15 % windows, so the study reproduces rather than being tuned to them.
     StudyConfig c;
-    c.schemes = {"rgb2", "uniform41", "uniform81", "incoherent"};
+    c.schemes = {"rgb2", "uniform41", "uniform81", "incoherent", "plain41"};
     for (double d = 0; d <= 12000; d += 2) c.thicknesses_nm.push_back(d);
     c.angles_deg = {0};
     c.timing_repeats = 1;
@@ -115,4 +115,23 @@ TEST(Study, IndependentClaimsAtNormalIncidenceReproduce) {
     EXPECT_NEAR(first(1), 3500.0, 3500.0 * 0.15);
     EXPECT_NEAR(first(2), 10600.0, 10600.0 * 0.15);
     EXPECT_NEAR(last(3), 2400.0, 2400.0 * 0.15);
+    // The plain 10 nm rule (plainN, not scaled to the white) aliases from the same ≈3.5 µm.
+    EXPECT_NEAR(first(4), 3500.0, 3500.0 * 0.15);
+}
+
+TEST(Study, PlainAndWhiteScaledTenNanometreRulesAliasWhereMeasured) {
+    // Regression values (this program's own measurement, docs/schemes.md "The independent
+    // claims": study sampling --schemes uniform41,plain41 --thickness 0:20000:1 --angles 0): at
+    // normal incidence, n = 1.33, D65, the plain 10 nm rule first reaches ΔE00 0.5 at 3463 nm,
+    // the white-scaled uniform41 at 3627 nm. Both lie below 0.5 everywhere under 3400 nm (the
+    // independent-claims test above covers 0–12 µm), so the window starts there.
+    StudyConfig c;
+    c.schemes = {"plain41", "uniform41"};
+    for (double d = 3400; d <= 3700; d += 1) c.thicknesses_nm.push_back(d);
+    c.angles_deg = {0};
+    c.timing_repeats = 1;
+    c.measure_time = false;
+    const auto r = run_sampling_study(c);
+    EXPECT_EQ(r.schemes[0].thresholds.at(0.0).first_above_nm.at(0.5), 3463.0);
+    EXPECT_EQ(r.schemes[1].thresholds.at(0.0).first_above_nm.at(0.5), 3627.0);
 }
