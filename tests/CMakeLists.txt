@@ -17,7 +17,7 @@ plateau_add_test_suite(test_spectral spectral/scheme_test.cpp spectral/chart_tes
   spectral/schemes_more_test.cpp spectral/study_test.cpp spectral/table_cache_test.cpp
   spectral/designed_test.cpp spectral/scheme_registry_test.cpp)
 target_compile_definitions(test_spectral PRIVATE PLATEAU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(test_spectral PRIVATE TBB::tbb)  # designed_test limits the thread count
+target_link_libraries(test_spectral PRIVATE TBB::tbb)  # designed_test limits the threads (tbb::global_control)
 plateau_add_test_suite(test_io io/image_io_test.cpp io/ocio_test.cpp io/atomic_file_test.cpp)
 plateau_add_test_suite(test_vertex_colours render/vertex_colours_test.cpp)
 plateau_add_test_suite(test_render render/environment_test.cpp render/ray_tracer_test.cpp render/renderer_test.cpp render/animation_test.cpp
