@@ -57,6 +57,7 @@ add_library(plateau_core SHARED
   spectral/film_kernel.cpp
   spectral/film_stack.cpp
   spectral/path_schemes.cpp
+  spectral/scheme_registry.cpp
   spectral/per_film_schemes.cpp
   spectral/adaptive.cpp
   spectral/designed.cpp
@@ -74,6 +75,7 @@ add_library(plateau_core SHARED
   render/camera.cpp
   render/progress.cpp
   render/ray_tracer.cpp
+  render/cluster_tracer.cpp
   render/aov.cpp
   render/renderer.cpp
   render/output.cpp

@@ -10,13 +10,16 @@
 namespace plateau::render {
 
 struct EmbreeModule {
-    static constexpr std::uint32_t kAbi = 1;
+    static constexpr std::uint32_t kAbi = 2;
     /// Builds the scene of the films; writes their bounds. Throws plateau::Error.
     void* (*create)(const AnalyticFilms* analytic, const FilmMesh* mesh, Imath::Box3d& bounds);
     void (*destroy)(void* scene);
     /// All hits along o + t d, t in (tmin, tmax), sorted by t, repeats of a film removed.
     void (*all_hits)(const void* scene, const Imath::V3d& o, const Imath::V3d& d, double tmin, double tmax,
                      std::vector<SurfaceHit>& out);
+    /// The nearest hit only (ties: the lower film id), by a closest-hit traversal; false if none.
+    bool (*first_hit)(const void* scene, const Imath::V3d& o, const Imath::V3d& d, double tmin, double tmax,
+                      SurfaceHit& hit);
 };
 
 }  // namespace plateau::render

@@ -29,11 +29,7 @@ void RayTracer::all_hits(const Imath::V3d& o, const Imath::V3d& d, double tmin, 
 }
 
 bool RayTracer::first_hit(const Imath::V3d& o, const Imath::V3d& d, double tmin, double tmax, SurfaceHit& hit) const {
-    std::vector<SurfaceHit> all;
-    all_hits(o, d, tmin, tmax, all);
-    if (all.empty()) return false;
-    hit = all.front();
-    return true;
+    return m_impl->module->first_hit(m_impl->scene, o, d, tmin, tmax, hit);
 }
 
 }  // namespace plateau::render

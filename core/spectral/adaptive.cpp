@@ -165,13 +165,9 @@ FilmColour AdaptiveScheme::film(double d, double cos_i) const {
     return choose(d, cos_i).film(d, cos_i);
 }
 
-std::unique_ptr<Scheme> make_adaptive_scheme(std::string_view spec, const SchemeOptions& o, std::string_view what) {
-    if (!spec.starts_with("adaptive:"))
-        throw Error(std::string(what) + ": '" + std::string(spec) +
-                    "': expected adaptive:TOL (a dE00 bound, e.g. adaptive:1)");
-    const double tol = parse_double(spec.substr(9), std::string(what) + " (adaptive:TOL)");
-    if (!(tol >= 0.01 && tol <= 50))
-        throw Error(std::string(what) + ": '" + std::string(spec) + "': TOL must be in [0.01, 50] dE00");
+std::unique_ptr<Scheme> make_adaptive_family_scheme(const SchemeName& name, const SchemeOptions& o) {
+    const double tol = parse_double(name.args, std::string(name.what) + " (adaptive:TOL)");
+    if (!(tol >= 0.01 && tol <= 50)) name.fail("TOL must be in [0.01, 50] dE00");
     return std::make_unique<AdaptiveScheme>(o, tol);
 }
 

@@ -6,10 +6,11 @@
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <span>
 
-#include "common/statistics.h"
 #include "common/error.h"
 #include "common/parse.h"
+#include "common/statistics.h"
 #include "spectral/study.h"
 
 namespace plateau::spectral {
@@ -26,7 +27,7 @@ std::string fmt(const char* f, double v) {
     return b;
 }
 
-/// The q-th percentile (q in percent) by the program's one definition (common/statistics.h).
+/// The q-percentile (q in percent) by the program's one definition (common/statistics.h).
 double percentile_of(std::vector<double> v, double q) { return select_percentile(std::span<double>(v), q / 100.0); }
 
 /// The N sequence of the fixed-family scan: every N to 64, every 2nd to 128, every 4th beyond.

@@ -14,6 +14,7 @@
 #include "common/parse.h"
 #include "spectral/designed_table.h"
 #include "spectral/designer.h"
+#include "spectral/scheme_factory.h"
 
 namespace plateau::spectral {
 
@@ -315,11 +316,9 @@ DesignedScheme::DesignedScheme(const SchemeOptions& o, std::string source, Desig
       m_set(std::move(set)),
       m_refitted(refitted) {}
 
-std::unique_ptr<Scheme> make_designed_scheme(std::string_view spec, const SchemeOptions& o, std::string_view what) {
-    PLATEAU_CHECK(spec.starts_with("designed:"));
-    const std::string_view source = spec.substr(9);
-    DesignedSet set = load_designed_set(source, what);
-    return std::make_unique<DesignedScheme>(o, std::string(source), std::move(set));
+std::unique_ptr<Scheme> make_designed_family_scheme(const SchemeName& name, const SchemeOptions& o) {
+    DesignedSet set = load_designed_set(name.args, name.what);
+    return std::make_unique<DesignedScheme>(o, std::string(name.args), std::move(set));
 }
 
 }  // namespace plateau::spectral

@@ -91,8 +91,4 @@ private:
     bool m_refitted = false;
 };
 
-/// make_scheme's hook for "designed:NAME" and "designed:FILE.json".
-std::unique_ptr<Scheme> make_designed_scheme(std::string_view spec, const SchemeOptions& options,
-                                             std::string_view what);
-
 }  // namespace plateau::spectral

@@ -12,13 +12,14 @@
 #include <cstdlib>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <tuple>
 
 #include "colour/delta_e.h"
-#include "common/statistics.h"
 #include "common/error.h"
 #include "common/parse.h"
 #include "common/random.h"
+#include "common/statistics.h"
 
 namespace plateau::spectral {
 
@@ -270,7 +271,7 @@ void true_errors(const Data& D, const NodeValues& V, std::span<const XYZ> w, std
     });
 }
 
-/// The q-th percentile (q in percent) by the program's one definition (common/statistics.h).
+/// The q-percentile (q in percent) by the program's one definition (common/statistics.h).
 double percentile_of(std::vector<double> v, double q) { return select_percentile(std::span<double>(v), q / 100.0); }
 
 DesignStats stats_of(const Data& D, const std::vector<double>& eR, const std::vector<double>& eT, double q) {

@@ -1,4 +1,5 @@
-// Spectral-path schemes: full, uniformN, wavenumberN, gaussN, rgb1, rgb2, rgbK, heroN[:SPP].
+// Spectral-path schemes: full, uniformN, plainN, wavenumberN, gaussN, rgb1, rgb2, rgbK, heroN[:SPP]
+// (their rows are in spectral/scheme_registry.cpp).
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -9,7 +10,6 @@
 #include "common/parse.h"
 #include "common/random.h"
 #include "optics/thin_film.h"
-#include "spectral/designed.h"
 #include "spectral/hero.h"
 #include "spectral/scheme.h"
 #include "spectral/scheme_factory.h"
@@ -208,16 +208,24 @@ namespace {
 /// Nodes sampled from the tabulated illuminant × CMF: w_k ∝ S(λ_k) x̄ȳz̄(λ_k) Δλ_k.
 class SampledScheme final : public SpectralPathScheme {
 public:
-    SampledScheme(std::string name, SchemeOptions o, std::vector<double> lambda, std::vector<double> dl)
-        : SpectralPathScheme(o, lambda, weights_for(o, lambda, dl)), m_name(std::move(name)) {}
+    enum class Scaling {
+        /// Each of the X, Y, Z weight rows is scaled separately so that it sums to the reference
+        /// white's component (1 nm, 380–780 nm): a constant spectrum maps exactly to the white,
+        /// greys stay grey under every scheme, and the error a scheme shows is its sampling
+        /// error, not a white-point shift. full, uniformN, wavenumberN, gaussN.
+        ToWhite,
+        /// The plain rule: w_k = S(λ_k) x̄ȳz̄(λ_k) Δλ_k / K with the reference's K = Σ S ȳ Δλ
+        /// (1 nm), so a constant spectrum is the rule's own estimate of the white (plainN).
+        Plain,
+    };
+    SampledScheme(std::string name, SchemeOptions o, std::vector<double> lambda, std::vector<double> dl,
+                  Scaling scaling)
+        : SpectralPathScheme(o, lambda, weights_for(o, lambda, dl, scaling)), m_name(std::move(name)) {}
     std::string name() const override { return m_name; }
 
 private:
-    // Each of the X, Y, Z weight rows is normalised to the reference white (1 nm, 380–780 nm),
-    // so a constant spectrum maps exactly to the white: greys stay grey under every scheme,
-    // and the error a scheme shows is its sampling error, not a white-point shift.
     static std::vector<XYZ> weights_for(const SchemeOptions& o, const std::vector<double>& lambda,
-                                        const std::vector<double>& dl) {
+                                        const std::vector<double>& dl, Scaling scaling) {
         const auto& cmfs = colour::Cmfs::get(o.observer);
         std::vector<XYZ> w(lambda.size());
         XYZ sum(0, 0, 0);
@@ -225,8 +233,10 @@ private:
             w[i] = cmfs(lambda[i]) * (o.illuminant(lambda[i]) * dl[i]);
             sum += w[i];
         }
-        const XYZ white = colour::Colorimeter(o.observer, o.illuminant).white();
-        const XYZ scale(white.x / sum.x, white.y / sum.y, white.z / sum.z);
+        const colour::Colorimeter reference(o.observer, o.illuminant);
+        const XYZ white = reference.white();
+        const XYZ scale = scaling == Scaling::ToWhite ? XYZ(white.x / sum.x, white.y / sum.y, white.z / sum.z)
+                                                      : XYZ(1, 1, 1) / reference.normalisation();
         for (auto& v : w) v = XYZ(v.x * scale.x, v.y * scale.y, v.z * scale.z);
         return w;
     }
@@ -272,23 +282,17 @@ std::string join_nm(const std::vector<double>& v) {
     return s;
 }
 
-[[noreturn]] void bad(std::string_view what, std::string_view spec, const std::string& why) {
-    throw Error(std::string(what) + ": '" + std::string(spec) + "': " + why);
-}
-
-std::vector<double> parse_wavelengths(std::string_view spec, std::string_view args, std::string_view what,
-                                      size_t expected) {
+std::vector<double> parse_wavelengths(const SchemeName& name, size_t expected) {
     std::vector<double> v;
     try {
-        v = parse_double_list(args, what);
+        v = parse_double_list(name.args, name.what);
     } catch (const Error&) {
-        bad(what, spec, "wavelengths must be a comma-separated list of numbers (nm)");
+        name.fail("wavelengths must be a comma-separated list of numbers (nm)");
     }
     if (v.size() != expected)
-        bad(what, spec, "expected " + std::to_string(expected) + " wavelengths, got " + std::to_string(v.size()));
+        name.fail("expected " + std::to_string(expected) + " wavelengths, got " + std::to_string(v.size()));
     for (double l : v)
-        if (!(l >= 200 && l <= 2500))
-            bad(what, spec, "wavelength " + format_shortest(l) + " nm is outside [200, 2500] nm");
+        if (!(l >= 200 && l <= 2500)) name.fail("wavelength " + format_shortest(l) + " nm is outside [200, 2500] nm");
     return v;
 }
 
@@ -337,68 +341,79 @@ std::vector<double> rgb_band_nodes(size_t k) {
 
 }  // namespace
 
-std::unique_ptr<Scheme> make_scheme(std::string_view spec, const SchemeOptions& o, std::string_view what) {
-    if (spec == "full") {
-        std::vector<double> l, dl;
-        for (int i = 380; i <= 780; ++i) {
-            l.push_back(i);
-            dl.push_back(1.0);
-        }
-        return std::make_unique<SampledScheme>("full", o, l, dl);
+std::unique_ptr<Scheme> make_full_scheme(const SchemeName&, const SchemeOptions& o) {
+    std::vector<double> l, dl;
+    for (int i = 380; i <= 780; ++i) {
+        l.push_back(i);
+        dl.push_back(1.0);
     }
-    if (spec.starts_with("uniform")) {
-        const long n = parse_int(spec.substr(7), std::string(what) + " (uniformN)", 2, 4001);
-        std::vector<double> l, dl;
-        const double step = 400.0 / static_cast<double>(n - 1);
-        for (long i = 0; i < n; ++i) {
-            l.push_back(380.0 + step * static_cast<double>(i));
-            dl.push_back(step);
-        }
-        return std::make_unique<SampledScheme>("uniform" + std::to_string(n), o, l, dl);
+    return std::make_unique<SampledScheme>("full", o, l, dl, SampledScheme::Scaling::ToWhite);
+}
+
+namespace {
+/// N nodes from 380 to 780 nm inclusive, each standing for Δλ = 400/(N − 1) nm.
+std::unique_ptr<Scheme> make_evenly_spaced(const SchemeName& name, const SchemeOptions& o, std::string_view stem,
+                                           std::string_view pattern, SampledScheme::Scaling scaling) {
+    const long n = name.n(pattern, 2, 4001);
+    std::vector<double> l, dl;
+    const double step = 400.0 / static_cast<double>(n - 1);
+    for (long i = 0; i < n; ++i) {
+        l.push_back(380.0 + step * static_cast<double>(i));
+        dl.push_back(step);
     }
-    if (spec == "rgb1" || spec.starts_with("rgb1:")) {
-        auto l = spec == "rgb1" ? rgb_band_nodes(1) : parse_wavelengths(spec, spec.substr(5), what, 3);
-        return std::make_unique<RgbScheme>(spec == "rgb1" ? "rgb1" : "rgb1:" + join_nm(l), o, l, 1);
+    return std::make_unique<SampledScheme>(std::string(stem) + std::to_string(n), o, l, dl, scaling);
+}
+}  // namespace
+
+std::unique_ptr<Scheme> make_uniform_scheme(const SchemeName& name, const SchemeOptions& o) {
+    return make_evenly_spaced(name, o, "uniform", "uniformN", SampledScheme::Scaling::ToWhite);
+}
+
+std::unique_ptr<Scheme> make_plain_scheme(const SchemeName& name, const SchemeOptions& o) {
+    return make_evenly_spaced(name, o, "plain", "plainN", SampledScheme::Scaling::Plain);
+}
+
+std::unique_ptr<Scheme> make_rgb1_scheme(const SchemeName& name, const SchemeOptions& o) {
+    auto l = name.has_args ? parse_wavelengths(name, 3) : rgb_band_nodes(1);
+    return std::make_unique<RgbScheme>(name.has_args ? "rgb1:" + join_nm(l) : "rgb1", o, l, 1);
+}
+
+std::unique_ptr<Scheme> make_rgb2_scheme(const SchemeName& name, const SchemeOptions& o) {
+    auto l = name.has_args ? parse_wavelengths(name, 6) : rgb_band_nodes(2);
+    return std::make_unique<RgbScheme>(name.has_args ? "rgb2:" + join_nm(l) : "rgb2", o, l, 2);
+}
+
+std::unique_ptr<Scheme> make_rgbk_scheme(const SchemeName& name, const SchemeOptions& o) {
+    const long k = parse_int(name.args, std::string(name.what) + " (rgbK:K)", 1, 64);
+    return std::make_unique<RgbScheme>("rgbK:" + std::to_string(k), o, rgb_band_nodes(static_cast<size_t>(k)),
+                                       static_cast<size_t>(k));
+}
+
+std::unique_ptr<Scheme> make_wavenumber_scheme(const SchemeName& name, const SchemeOptions& o) {
+    const long n = name.n("wavenumberN", 2, 4001);
+    // σ_k = σ₀ + kΔσ from 1/780 to 1/380 nm⁻¹; trapezoid weights in σ, dλ = dσ/σ².
+    const double s0 = 1.0 / 780.0, s1 = 1.0 / 380.0, ds = (s1 - s0) / static_cast<double>(n - 1);
+    std::vector<double> l, dl;
+    for (long i = n - 1; i >= 0; --i) {  // ascending wavelength
+        const double sg = s0 + ds * static_cast<double>(i);
+        l.push_back(1.0 / sg);
+        dl.push_back((i == 0 || i == n - 1 ? 0.5 : 1.0) * ds / (sg * sg));
     }
-    if (spec == "rgb2" || spec.starts_with("rgb2:")) {
-        auto l = spec == "rgb2" ? rgb_band_nodes(2) : parse_wavelengths(spec, spec.substr(5), what, 6);
-        return std::make_unique<RgbScheme>(spec == "rgb2" ? "rgb2" : "rgb2:" + join_nm(l), o, l, 2);
-    }
-    if (spec.starts_with("rgbK:")) {
-        const long k = parse_int(spec.substr(5), std::string(what) + " (rgbK:K)", 1, 64);
-        return std::make_unique<RgbScheme>("rgbK:" + std::to_string(k), o, rgb_band_nodes(static_cast<size_t>(k)),
-                                           static_cast<size_t>(k));
-    }
-    if (spec.starts_with("wavenumber")) {
-        const long n = parse_int(spec.substr(10), std::string(what) + " (wavenumberN)", 2, 4001);
-        // σ_k = σ₀ + kΔσ from 1/780 to 1/380 nm⁻¹; trapezoid weights in σ, dλ = dσ/σ².
-        const double s0 = 1.0 / 780.0, s1 = 1.0 / 380.0, ds = (s1 - s0) / static_cast<double>(n - 1);
-        std::vector<double> l, dl;
-        for (long i = n - 1; i >= 0; --i) {  // ascending wavelength
-            const double sg = s0 + ds * static_cast<double>(i);
-            l.push_back(1.0 / sg);
-            dl.push_back((i == 0 || i == n - 1 ? 0.5 : 1.0) * ds / (sg * sg));
-        }
-        return std::make_unique<SampledScheme>("wavenumber" + std::to_string(n), o, l, dl);
-    }
-    if (spec.starts_with("gauss")) {
-        const long n = parse_int(spec.substr(5), std::string(what) + " (gaussN)", 1, 1024);
-        std::vector<double> l, dl;
-        gauss_legendre(static_cast<size_t>(n), 380.0, 780.0, l, dl);
-        return std::make_unique<SampledScheme>("gauss" + std::to_string(n), o, l, dl);
-    }
-    if (spec.starts_with("hero")) {
-        const auto colon = spec.find(':');
-        const long n = parse_int(spec.substr(4, colon == std::string_view::npos ? std::string_view::npos : colon - 4),
-                                 std::string(what) + " (heroN)", 1, 401);
-        long spp = 1;
-        if (colon != std::string_view::npos)
-            spp = parse_int(spec.substr(colon + 1), std::string(what) + " (heroN:SPP)", 1, 65536);
-        return std::make_unique<HeroScheme>(o, static_cast<unsigned>(n), static_cast<unsigned>(spp));
-    }
-    if (spec.starts_with("designed:")) return make_designed_scheme(spec, o, what);
-    if (auto s = make_per_film_scheme(spec, o, what)) return s;
-    bad(what, spec, "unknown scheme (run 'plateau schemes' for the list)");
+    return std::make_unique<SampledScheme>("wavenumber" + std::to_string(n), o, l, dl, SampledScheme::Scaling::ToWhite);
+}
+
+std::unique_ptr<Scheme> make_gauss_scheme(const SchemeName& name, const SchemeOptions& o) {
+    const long n = name.n("gaussN", 1, 1024);
+    std::vector<double> l, dl;
+    gauss_legendre(static_cast<size_t>(n), 380.0, 780.0, l, dl);
+    return std::make_unique<SampledScheme>("gauss" + std::to_string(n), o, l, dl, SampledScheme::Scaling::ToWhite);
+}
+
+std::unique_ptr<Scheme> make_hero_scheme(const SchemeName& name, const SchemeOptions& o) {
+    const long n = name.n("heroN", 1, 401);
+    long spp = 1;
+    if (name.has_args) spp = parse_int(name.args, std::string(name.what) + " (heroN:SPP)", 1, 65536);
+    return std::make_unique<HeroScheme>(o, static_cast<unsigned>(n), static_cast<unsigned>(spp));
 }
 
 std::vector<std::string> split_scheme_list(std::string_view text, std::string_view what) {
@@ -413,31 +428,6 @@ std::vector<std::string> split_scheme_list(std::string_view text, std::string_vi
             out.push_back(item);
     }
     return out;
-}
-
-std::vector<SchemeDescription> describe_schemes() {
-    return {
-        {"full", "", "1 nm node sum over 380-780 nm (401 nodes): the reference"},
-        {"uniformN", "N = 2..4001", "N nodes evenly spaced in wavelength over 380-780 nm (uniform41 = 10 nm)"},
-        {"rgb1[:lR,lG,lB]", "3 wavelengths in nm", "one wavelength per sRGB channel (default 630,530,450)"},
-        {"rgb2[:l1,..,l6]", "6 wavelengths in nm",
-         "the 1990 paper: two per channel, channel = mean (default 650,610,550,510,470,430)"},
-        {"rgbK:K", "K = 1..64", "K wavelengths per channel across the paper's 80 nm bands"},
-        {"wavenumberN", "N = 2..4001",
-         "N nodes evenly spaced in wavenumber 1/780..1/380 nm^-1 (trapezoid; cosine recurrence)"},
-        {"gaussN", "N = 1..1024", "N Gauss-Legendre nodes and weights over 380-780 nm"},
-        {"heroN[:SPP]", "N = 1..401 per draw, SPP = 1..65536 draws",
-         "stochastic hero wavelengths (Wilkie et al. 2014) over full's nodes, seeded (--seed); unbiased for full"},
-        {"designed:NAME|FILE.json", "a shipped set (data/designed) or a file",
-         "nodes and XYZ weights optimised for thin films by 'plateau design nodes' (see docs/schemes.md)"},
-        {"incoherent", "", "per film: the phase-averaged (incoherent) limit, integrated at 1 nm"},
-        {"fourier", "", "per film: Belcour & Barla 2017 Airy series with Gaussian fits of the weighted CMFs"},
-        {"fourier-table", "", "per film: the same series with exact tabulated transforms of the weighted CMFs"},
-        {"lut[:DU,NCOS,UMAX]", "DU nm step of optical path (4), NCOS cos nodes (65), UMAX nm (24000)",
-         "per film: exact 1 nm integrals tabulated over optical path and sqrt(cos theta), bicubic"},
-        {"adaptive:TOL", "TOL = dE00 bound, 0.01..50",
-         "per evaluation the cheapest node set keeping dE00 <= TOL against full (calibrated, then verified)"},
-    };
 }
 
 }  // namespace plateau::spectral

@@ -620,29 +620,29 @@ std::array<std::vector<GaussianLobe>, 3> fit_weighted_cmfs(const SchemeOptions& 
                                 [&] { return std::make_shared<const Lobes>(fit_weighted_cmfs_now(o)); });
 }
 
-std::unique_ptr<Scheme> make_per_film_scheme(std::string_view spec, const SchemeOptions& o, std::string_view what) {
-    if (spec == "incoherent") return std::make_unique<IncoherentScheme>(o);
-    if (spec == "fourier") return std::make_unique<FourierGaussianScheme>(o);
-    if (spec == "fourier-table") return std::make_unique<FourierTableScheme>(o);
-    if (spec == "lut") return std::make_unique<LutScheme>(o, LutSpec{}, "lut");
-    if (spec.starts_with("lut:")) {
-        const auto v = parse_double_list(spec.substr(4), std::string(what) + " (lut:DU,NCOS,UMAX)");
-        if (v.size() != 3)
-            throw Error(std::string(what) + ": '" + std::string(spec) + "': expected lut:DU,NCOS,UMAX (3 numbers)");
-        LutSpec s{v[0], v[2], static_cast<int>(v[1])};
-        if (!(s.du_nm >= 0.25 && s.du_nm <= 1000))
-            throw Error(std::string(what) + ": '" + std::string(spec) + "': DU must be in [0.25, 1000] nm");
-        if (!(v[1] >= 2 && v[1] <= 4097 && v[1] == std::floor(v[1])))
-            throw Error(std::string(what) + ": '" + std::string(spec) + "': NCOS must be an integer in [2, 4097]");
-        if (!(s.u_max_nm >= s.du_nm && s.u_max_nm <= 2e6 && s.u_max_nm / s.du_nm * s.n_cos <= 5e7))
-            throw Error(std::string(what) + ": '" + std::string(spec) +
-                        "': UMAX must be in [DU, 2e6] nm with at most 5e7 table cells");
-        return std::make_unique<LutScheme>(
-            o, s,
-            "lut:" + format_shortest(s.du_nm) + "," + std::to_string(s.n_cos) + "," + format_shortest(s.u_max_nm));
-    }
-    if (spec.starts_with("adaptive")) return make_adaptive_scheme(spec, o, what);
-    return nullptr;
+std::unique_ptr<Scheme> make_incoherent_scheme(const SchemeName&, const SchemeOptions& o) {
+    return std::make_unique<IncoherentScheme>(o);
+}
+
+std::unique_ptr<Scheme> make_fourier_scheme(const SchemeName&, const SchemeOptions& o) {
+    return std::make_unique<FourierGaussianScheme>(o);
+}
+
+std::unique_ptr<Scheme> make_fourier_table_scheme(const SchemeName&, const SchemeOptions& o) {
+    return std::make_unique<FourierTableScheme>(o);
+}
+
+std::unique_ptr<Scheme> make_lut_scheme(const SchemeName& name, const SchemeOptions& o) {
+    if (!name.has_args) return std::make_unique<LutScheme>(o, LutSpec{}, "lut");
+    const auto v = parse_double_list(name.args, std::string(name.what) + " (lut:DU,NCOS,UMAX)");
+    if (v.size() != 3) name.fail("expected lut:DU,NCOS,UMAX (3 numbers)");
+    LutSpec s{v[0], v[2], static_cast<int>(v[1])};
+    if (!(s.du_nm >= 0.25 && s.du_nm <= 1000)) name.fail("DU must be in [0.25, 1000] nm");
+    if (!(v[1] >= 2 && v[1] <= 4097 && v[1] == std::floor(v[1]))) name.fail("NCOS must be an integer in [2, 4097]");
+    if (!(s.u_max_nm >= s.du_nm && s.u_max_nm <= 2e6 && s.u_max_nm / s.du_nm * s.n_cos <= 5e7))
+        name.fail("UMAX must be in [DU, 2e6] nm with at most 5e7 table cells");
+    return std::make_unique<LutScheme>(
+        o, s, "lut:" + format_shortest(s.du_nm) + "," + std::to_string(s.n_cos) + "," + format_shortest(s.u_max_nm));
 }
 
 }  // namespace plateau::spectral

@@ -186,26 +186,15 @@ inline const PerFilmScheme* as_per_film(const Scheme& s) {
 colour::RGB white_balanced_rgb(const colour::XYZ& xyz, const colour::RGB& white_rgb);
 colour::XYZ from_white_balanced_rgb(const colour::RGB& rgb, const colour::RGB& white_rgb);
 
-/// Builds a scheme from its spec. Known specs (see `plateau schemes`):
-///   full                       1 nm node sum over 380–780 nm (401 nodes): the reference
-///   uniformN                   N nodes evenly spaced in λ over 380–780 nm (inclusive)
-///   rgb1[:lR,lG,lB]            one wavelength per sRGB channel (default 650,550,470 nm)
-///   rgb2[:l1,...,l6]           the 1990 paper's two per channel (650,610,550,510,470,430 nm)
-///   rgbK:K                     K wavelengths per channel spread over the paper's bands
-///   wavenumberN, gaussN, heroN[:SPP], incoherent, fourier, fourier-table, lut[:DU,NCOS,UMAX],
-///   adaptive:TOL               — see describe_schemes() / docs/schemes.md
-/// Throws plateau::Error naming `what` and the spec when it is unknown or malformed.
+/// Builds a scheme from its spec, parsed exactly against the scheme registry
+/// (spectral/scheme_registry.h, listed by `plateau schemes`): "full", "uniform41", "hero4:16",
+/// "lut:8,17,4000", ... Throws plateau::Error naming `what` and the spec when it is unknown or
+/// malformed.
 std::unique_ptr<Scheme> make_scheme(std::string_view spec, const SchemeOptions& options,
                                     std::string_view what = "--schemes");
 
 /// Splits a --schemes list; numbers after a "name:" item belong to its parameter list, so
 /// "full,rgb2:650,610,550,510,470,430" is two schemes.
 std::vector<std::string> split_scheme_list(std::string_view text, std::string_view what = "--schemes");
-
-/// One line per scheme family for `plateau schemes` and --help texts.
-struct SchemeDescription {
-    std::string spec, parameters, description;
-};
-std::vector<SchemeDescription> describe_schemes();
 
 }  // namespace plateau::spectral
