@@ -159,10 +159,10 @@ void s2_direct_constant(const FilmNodes& nd, size_t k0, size_t m, DD P, Real* s2
     }
 }
 
-/// Constant index, nodes even in wavenumber: sin(π x_k) by rotation, 8 interleaved lanes.
-/// The phases x_k = X₀ + kD form an arithmetic progression; lane j holds node 8b + j and is
-/// advanced by the rotation e^{iπ·8D}. Rounding grows linearly with the number of steps
-/// (N/8 ≤ 50 for 401 nodes): ~10⁻¹⁴ absolute in sin πx.
+/// Constant index, nodes even in wavenumber: sin(π x_k) by rotation, L = 32 interleaved lanes.
+/// The phases x_k = X₀ + kD form an arithmetic progression; lane j holds node Lb + j and is
+/// advanced by the rotation e^{iπ·LD}. Rounding grows linearly with the number of steps
+/// (N/L ≤ 13 for 401 nodes): ~10⁻¹⁴ absolute in sin πx.
 class Recurrence {
 public:
     static constexpr int L = 32;
@@ -187,7 +187,7 @@ public:
         m_cr = cv[L];
         m_sr = sv[L];
     }
-    /// The next m values of sin²(φ/2) = sin²(πx) (m a multiple of 8 except at the end). The
+    /// The next m values of sin²(φ/2) = sin²(πx) (m a multiple of L except at the end). The
     /// rotated vector is (cos πx, sin πx): squaring the sine keeps small values of sin² accurate.
     template <class Real>
     void fill(Real* __restrict s2, size_t m) {
