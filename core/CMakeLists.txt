@@ -20,6 +20,15 @@ add_custom_command(OUTPUT ${_presets_cpp}
   DEPENDS ${_preset_jsons} ${PROJECT_SOURCE_DIR}/cmake/EmbedPresets.cmake
   COMMENT "Embedding preset scenes from data/scenes")
 
+# The shipped designed node sets are compiled in from data/designed/*.json by cmake/EmbedDesigned.cmake.
+file(GLOB _designed_jsons CONFIGURE_DEPENDS ${PLATEAU_DATA_DIR}/designed/*.json)
+set(_designed_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/designed_sets.cpp)
+add_custom_command(OUTPUT ${_designed_cpp}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND ${CMAKE_COMMAND} -DDESIGNED_DIR=${PLATEAU_DATA_DIR}/designed -DOUT=${_designed_cpp} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedDesigned.cmake
+  DEPENDS ${_designed_jsons} ${PROJECT_SOURCE_DIR}/cmake/EmbedDesigned.cmake
+  COMMENT "Embedding designed node sets from data/designed")
+
 find_package(Git QUIET)
 set(PLATEAU_GIT_DESCRIBE "unknown")
 if(GIT_FOUND)
@@ -29,12 +38,19 @@ if(GIT_FOUND)
 endif()
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.h @ONLY)
 
-add_library(plateau_core STATIC
+# libplateau_core.so: everything that needs no heavy library (docs/design.md §8.1). Image files
+# and colour management (OpenEXR, libpng, OCIO, OIIO) and ray tracing (Embree) are in modules,
+# loaded when first used; keep OIIO, OCIO, OpenEXR, Embree, VTK and MPI out of this list.
+add_library(plateau_core SHARED
   common/error.cpp
+  common/limits.cpp
   common/parse.cpp
   common/json_reader.cpp
+  common/statistics.cpp
+  common/module.cpp
   optics/ior.cpp
   optics/stress.cpp
+  optics/film_table.cpp
   colour/cie.cpp
   colour/colorimetry.cpp
   colour/delta_e.cpp
@@ -43,8 +59,13 @@ add_library(plateau_core STATIC
   spectral/path_schemes.cpp
   spectral/per_film_schemes.cpp
   spectral/adaptive.cpp
+  spectral/designed.cpp
+  spectral/designer.cpp
+  spectral/design_study.cpp
+  ${_designed_cpp}
   spectral/chart.cpp
   spectral/study.cpp
+  spectral/table_cache.cpp
   io/atomic_file.cpp
   io/image_io.cpp
   io/ocio.cpp
@@ -60,6 +81,7 @@ add_library(plateau_core STATIC
   render/scene_build.cpp
   render/image_study.cpp
   render/vertex_colours.cpp
+  render/auto_scheme.cpp
   ${_presets_cpp}
   geometry/types.cpp
   geometry/vec4.cpp
@@ -70,17 +92,36 @@ add_library(plateau_core STATIC
   geometry/bubbles.cpp
   geometry/mesh_cluster.cpp
   geometry/mesh_io.cpp
+  geometry/evolver_io.cpp
+  geometry/evolver_run.cpp
+  geometry/mesh_formats.cpp
   geometry/cluster_factory.cpp
   thickness/thickness_field.cpp
+  thickness/drainage.cpp
   ${_cie_cpp}
 )
-add_library(plateau::core ALIAS plateau_core)
 target_include_directories(plateau_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(plateau_core
   PUBLIC Imath::Imath nlohmann_json::nlohmann_json
-  PRIVATE plateau_compile_options OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-          TBB::tbb Threads::Threads embree)
+  PRIVATE plateau_compile_options TBB::tbb Threads::Threads NLopt::nlopt Eigen3::Eigen ${CMAKE_DL_LIBS})
+set_target_properties(plateau_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+# Calls inside the library bind inside it (no interposition through the PLT).
+target_compile_options(plateau_core PRIVATE -fno-semantic-interposition)
+
+# The modules of core (common/module.h).
+plateau_add_module(image io/image_module.cpp io/ocio_module.cpp)
+target_link_libraries(plateau_module_image PRIVATE OpenEXR::OpenEXR PNG::PNG OpenColorIO::OpenColorIO)
+plateau_add_module(oiio io/oiio_module.cpp)
+target_link_libraries(plateau_module_oiio PRIVATE OpenImageIO::OpenImageIO)
+plateau_add_module(embree render/embree_module.cpp)
+target_link_libraries(plateau_module_embree PRIVATE embree)
+
+# plateau::core — the library and its modules (built with it, loaded when used).
+add_library(plateau_core_with_modules INTERFACE)
+target_link_libraries(plateau_core_with_modules INTERFACE plateau_core)
+add_dependencies(plateau_core_with_modules plateau_modules)
+add_library(plateau::core ALIAS plateau_core_with_modules)
 target_compile_definitions(plateau_core PUBLIC PLATEAU_DATA_DIR="${PLATEAU_DATA_DIR}")
 
 # The batched film kernel: sqrt without errno and no FP-trap semantics let g++ if-convert and

@@ -12,21 +12,6 @@
 
 namespace plateau::render {
 
-ImageErrorStats image_error_stats(std::vector<float> v) {
-    ImageErrorStats s;
-    s.pixels = v.size();
-    if (v.empty()) return s;
-    double sum = 0;
-    for (float x : v) sum += x;
-    s.mean = sum / double(v.size());
-    std::sort(v.begin(), v.end());
-    const auto q = [&](double f) { return double(v[size_t(std::lround(f * double(v.size() - 1)))]); };
-    s.p95 = q(0.95);
-    s.p99 = q(0.99);
-    s.max = v.back();
-    return s;
-}
-
 std::vector<float> delta_e_map(const RenderResult& a, const RenderResult& b, double exposure_stops) {
     PLATEAU_CHECK(a.xyz.size() == b.xyz.size());
     const double g = std::exp2(exposure_stops);
@@ -125,7 +110,7 @@ void study_shortcuts(const SceneSettings& s, const BuiltScene& b, const spectral
         e.shortcut = name;
         e.time_with_s = median(t_with);
         e.time_without_s = median(t_without);
-        e.dE00 = image_error_stats(delta_e_map(r, with, exposure));
+        e.dE00 = delta_e_stats(delta_e_map(r, with, exposure));
         for (size_t p = 0; p < with.xyz.size() / 3; ++p) {
             bool differs = false;
             for (int c = 0; c < 3; ++c)
@@ -151,14 +136,16 @@ ImageStudy run_image_study(const SceneSettings& s, const BuiltScene& b, const st
     RenderResult ref;
     const auto full = make_scene_scheme(s, "full");
     st.reference = timed(s, b, *full, repeats, s.render.shortcuts, ref, render);
-    st.reference.dE00 = image_error_stats(std::vector<float>(ref.xyz.size() / 3, 0.0f));
+    st.reference.dE00 = delta_e_stats(std::vector<float>(ref.xyz.size() / 3, 0.0f));
     study_shortcuts(s, b, *full, repeats, ref, shortcuts, st.exposure_stops, render, st.shortcuts);
     for (const auto& spec : schemes) {
         RenderResult r;
-        const auto scheme = make_scene_scheme(s, spec);
+        std::string why;
+        const auto scheme = make_scene_scheme(s, b, spec, &why);  // auto:TOL chooses from the built scene
         ImageStudyEntry e = timed(s, b, *scheme, repeats, s.render.shortcuts, r, render);
+        if (!why.empty()) e.scheme = spec + "=" + scheme->name();
         e.dE00_map = delta_e_map(ref, r, st.exposure_stops);
-        e.dE00 = image_error_stats(e.dE00_map);
+        e.dE00 = delta_e_stats(e.dE00_map);
         study_shortcuts(s, b, *scheme, repeats, r, shortcuts, st.exposure_stops, render, st.shortcuts);
         st.entries.push_back(std::move(e));
     }

@@ -10,10 +10,12 @@
 #include "cli/mpi_session.h"
 #include "cli/options.h"
 #include "common/error.h"
+#include "common/limits.h"
 #include "common/parse.h"
 #include "figure.h"
 #include "io/atomic_file.h"
 #include "io/image_io.h"
+#include "render/auto_scheme.h"
 #include "render/distributed.h"
 #include "render/image_study.h"
 
@@ -47,10 +49,17 @@ int run_images(const ImagesOptions& o) {
     if (!(o.heat_max > 0)) throw Error("--heat-max: must be > 0");
     const render::SceneSettings s = render::load_scene_or_preset(o.scene, o.preset, sets);
     const auto schemes = spectral::split_scheme_list(o.schemes, "--schemes");
-    for (const auto& spec : schemes) render::make_scene_scheme(s, spec);  // validate all first
+    for (const auto& spec : schemes) {  // validate all first; each render must fit in memory
+        render::validate_scene_scheme(s, spec);
+        if (render::is_auto_scheme(spec)) continue;  // chosen from the built scene
+        const auto sch = render::make_scene_scheme(s, spec);
+        limits::check_memory(render::render_memory_bytes(s.camera.width, s.camera.height, s.render, sch->node_count(),
+                                                         mpi::active() && mpi::size() > 1),
+                             "the render of " + spec + " (" + o.size + ")");
+    }
     const auto shortcuts = render::parse_shortcut_list(o.shortcuts, "--shortcuts");
     for (auto [p, what] : {std::pair{o.csv, "--csv"}, std::pair{o.json, "--json"}, std::pair{o.png, "--png"}})
-        if (!p.empty()) io::check_writable_destination(p, what);
+        if (!p.empty()) check_output_path(p, what);
     if (!o.heatmaps.empty()) {
         std::error_code ec;
         fs::create_directories(o.heatmaps, ec);
@@ -96,7 +105,7 @@ int run_images(const ImagesOptions& o) {
         const bool quote = e.scheme.find(',') != std::string::npos;
         std::snprintf(buf, sizeof buf, "%s%s%s,%zu,%.6g,%.4g,%.6g,%.6g,%.6g,%.6g,%zu\n", quote ? "\"" : "",
                       e.scheme.c_str(), quote ? "\"" : "", e.nodes, e.median_time_s, speedup, e.dE00.mean, e.dE00.p95,
-                      e.dE00.p99, e.dE00.max, e.dE00.pixels);
+                      e.dE00.p99, e.dE00.max, e.dE00.count);
         csv += buf;
         j["schemes"].push_back(
             {{"scheme", e.scheme},
