@@ -46,6 +46,12 @@ plateau_cli_test(study_images_shortcuts EXIT 0
   STDOUT "shortcuts, each switched off alone.*full +skip_misses .*uniform16 +single_polarisation +[0-9.]+ +[0-9.]+ +-?[0-9.]+ +-?[0-9.]+% +0 "
   EXISTS images.json
   ARGS study images --preset hypercube --size 48x27 --repeats 1 --schemes uniform16 --shortcuts all --json images.json)
+# The documented scene where early termination triggers (docs/render.md): 24 films at grazing
+# incidence, so rays are stopped (the last column, non-zero).
+plateau_cli_test(study_images_grazing_stack_terminates EXIT 0
+  STDOUT "uniform16 +early_termination +[^\n]* [1-9][0-9]*\n"
+  ARGS study images --scene ${PROJECT_SOURCE_DIR}/data/stack/grazing-stack.json --size 32x18 --repeats 1
+       --schemes uniform16 --shortcuts early_termination)
 plateau_cli_test(study_images_bad_shortcut EXIT 2
   STDERR "--shortcuts: 'recurence': unknown shortcut \\(did you mean 'recurrence'\\?\\); known: skip_misses"
   NOT_EXISTS images.json
