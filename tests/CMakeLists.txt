@@ -32,6 +32,7 @@ if(PLATEAU_EVOLVER_EXAMPLES)
 endif()
 plateau_add_test_suite(test_thickness thickness/thickness_field_test.cpp thickness/drainage_test.cpp)
 target_link_libraries(test_thickness PRIVATE TBB::tbb)
+target_link_libraries(test_spectral PRIVATE TBB::tbb)
 
 # Command-line behaviour of the `plateau` program (exit codes, error lines, outputs).
 add_subdirectory(cli)
