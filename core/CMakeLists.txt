@@ -89,7 +89,7 @@ target_compile_options(plateau_core PRIVATE -fno-semantic-interposition)
 
 # The modules of core (common/module.h).
 plateau_add_module(image io/image_module.cpp io/ocio_module.cpp)
-target_link_libraries(plateau_module_image PRIVATE OpenEXR::OpenEXR PNG::PNG OpenColorIO::OpenColorIO)
+target_link_libraries(plateau_module_image PRIVATE OpenEXR::OpenEXR PNG::PNG OpenColorIO::OpenColorIO TBB::tbb)
 plateau_add_module(oiio io/oiio_module.cpp)
 target_link_libraries(plateau_module_oiio PRIVATE OpenImageIO::OpenImageIO)
 plateau_add_module(embree render/embree_module.cpp)

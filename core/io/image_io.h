@@ -42,10 +42,20 @@ struct FloatImage {
 /// The EXR compressions Plateau writes, by OpenEXR's names (the same names OIIO uses).
 const std::vector<std::string>& exr_compressions();
 
+/// An EXR compression with its level: "zips:1" → {"zips", 1, -1}.
+struct ExrCompression {
+    std::string name;      ///< one of exr_compressions()
+    int zip_level = -1;    ///< zip, zips: zlib level 1..9 (-1 = OpenEXR's default, 4)
+    float dwa_level = -1;  ///< dwaa, dwab: DWA quality in (0, 1000] (-1 = OpenEXR's default, 45)
+};
+/// Parses NAME or NAME:LEVEL; errors name `what` and the text and list the compressions.
+ExrCompression parse_exr_compression(const std::string& text, const std::string& what);
+/// "" when parse_exr_compression accepts `text`, else what is wrong with it ("'x': unknown ...").
+std::string exr_compression_problem(const std::string& text);
+
 /// How an OpenEXR file is stored.
 struct ExrStorage {
-    /// One of exr_compressions(), optionally with a level: "zip:LEVEL" / "zips:LEVEL" (zlib
-    /// 1..9, OpenEXR's default 4), "dwaa:LEVEL" / "dwab:LEVEL" (DWA quality, default 45).
+    /// One of exr_compressions(), optionally with a level (parse_exr_compression).
     std::string compression = "zip";
     /// Channels stored as 16-bit half floats; all others are 32-bit floats.
     std::vector<std::string> half_channels;
@@ -53,18 +63,30 @@ struct ExrStorage {
     int threads = 0;
 };
 
-/// Writes an OpenEXR file (scan lines, float channels unless listed in storage.half_channels).
-/// Attributes named "oiio:*" are not written (they describe OIIO's view of a file). Throws
-/// plateau::Error naming the path; leaves nothing behind on failure.
+/// A channel to write, read in place: pixel p (row-major) is data[p * stride].
+struct ImageChannel {
+    std::string name;
+    const float* data = nullptr;
+    size_t stride = 1;
+};
+
+/// Writes an OpenEXR file (scan lines, float channels unless listed in storage.half_channels)
+/// straight from the channels' memory. Attributes named "oiio:*" are not written (they describe
+/// OIIO's view of a file). Throws plateau::Error naming the path; leaves nothing behind on failure.
+void write_exr(const std::string& path, int width, int height, const std::vector<ImageChannel>& channels,
+               const std::vector<ImageAttribute>& attributes, const ExrStorage& storage);
+/// The same for a FloatImage.
 void write_exr(const std::string& path, const FloatImage& image, const ExrStorage& storage);
 /// The same with every channel float and `compression`.
 void write_exr(const std::string& path, const FloatImage& image, const std::string& compression = "zip");
 
 /// How a PNG is compressed: zlib `level` 0..9 and the row filter ("adaptive" = libpng's
 /// per-row choice, or one of none, sub, up, average, paeth). Neither changes a pixel.
+/// The defaults are measured in docs/render.md ("PNG"): 3 and "sub" take a third of the time of
+/// libpng's 6 and per-row choice, for files about 15 % larger.
 struct PngStorage {
-    int level = 6;
-    std::string filter = "adaptive";
+    int level = 3;
+    std::string filter = "sub";
 };
 
 /// Writes an 8-bit PNG (1, 3 or 4 channels, interleaved rows top to bottom), tagged sRGB, with

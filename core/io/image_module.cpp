@@ -3,6 +3,7 @@
 // temporary file and a rename.
 #include "io/image_module.h"
 
+#include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfDoubleAttribute.h>
 #include <OpenEXR/ImfFloatAttribute.h>
@@ -14,6 +15,8 @@
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfThreading.h>
 #include <png.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <csetjmp>
@@ -33,38 +36,16 @@ namespace {
 
 // ---------------------------------------------------------------- OpenEXR
 
-struct ExrCompression {
-    Imf::Compression method;
-    int zip_level = -1;     ///< -1 = OpenEXR's default
-    float dwa_level = -1;   ///< -1 = OpenEXR's default
-};
-
-ExrCompression parse_exr_compression(const std::string& text, const std::string& path) {
+Imf::Compression exr_method(const std::string& name) {
     static const std::pair<const char*, Imf::Compression> methods[] = {
-        {"none", Imf::NO_COMPRESSION},   {"rle", Imf::RLE_COMPRESSION},   {"zips", Imf::ZIPS_COMPRESSION},
-        {"zip", Imf::ZIP_COMPRESSION},   {"piz", Imf::PIZ_COMPRESSION},   {"pxr24", Imf::PXR24_COMPRESSION},
-        {"b44", Imf::B44_COMPRESSION},   {"b44a", Imf::B44A_COMPRESSION}, {"dwaa", Imf::DWAA_COMPRESSION},
+        {"none", Imf::NO_COMPRESSION},  {"rle", Imf::RLE_COMPRESSION},   {"zips", Imf::ZIPS_COMPRESSION},
+        {"zip", Imf::ZIP_COMPRESSION},  {"piz", Imf::PIZ_COMPRESSION},   {"pxr24", Imf::PXR24_COMPRESSION},
+        {"b44", Imf::B44_COMPRESSION},  {"b44a", Imf::B44A_COMPRESSION}, {"dwaa", Imf::DWAA_COMPRESSION},
         {"dwab", Imf::DWAB_COMPRESSION}};
-    const auto colon = text.find(':');
-    const std::string name = text.substr(0, colon);
-    ExrCompression c{Imf::NUM_COMPRESSION_METHODS};
     for (const auto& [n, m] : methods)
-        if (name == n) c.method = m;
-    if (c.method == Imf::NUM_COMPRESSION_METHODS)
-        throw Error(path + ": unknown EXR compression '" + text + "' (none, rle, zips, zip, piz, pxr24, b44, b44a, "
-                           "dwaa, dwab)");
-    if (colon != std::string::npos) {
-        const std::string level = text.substr(colon + 1), what = path + ": EXR compression '" + text + "'";
-        if (c.method == Imf::ZIP_COMPRESSION || c.method == Imf::ZIPS_COMPRESSION)
-            c.zip_level = int(parse_int(level, what + " (zlib level)", 1, 9));
-        else if (c.method == Imf::DWAA_COMPRESSION || c.method == Imf::DWAB_COMPRESSION)
-            c.dwa_level = float(parse_double(level, what + " (DWA level)"));
-        else
-            throw Error(what + ": only zip, zips, dwaa and dwab take a level");
-        if (c.dwa_level != -1 && !(c.dwa_level > 0 && c.dwa_level <= 1000))
-            throw Error(what + ": the DWA level must be in (0, 1000]");
-    }
-    return c;
+        if (name == n) return m;
+    PLATEAU_CHECK_MSG(false, "exr_compressions() and the OpenEXR methods disagree");
+    return Imf::NO_COMPRESSION;
 }
 
 int exr_threads(int requested) {
@@ -86,18 +67,25 @@ std::string exr_date_now() {
     return buf;
 }
 
-void exr_write(const std::string& path, const FloatImage& image, const ExrStorage& storage) {
+void exr_write(const std::string& path, int width, int height, const std::vector<ImageChannel>& channels,
+               const std::vector<ImageAttribute>& attributes, const ExrStorage& storage) {
     const ExrCompression compression = parse_exr_compression(storage.compression, path);
+    const Imf::Compression method = exr_method(compression.name);
+    const auto is_half = [&](const std::string& name) {
+        return std::find(storage.half_channels.begin(), storage.half_channels.end(), name) !=
+               storage.half_channels.end();
+    };
     for (const auto& h : storage.half_channels)
-        if (image.channel_index(h) < 0) throw Error(path + ": half channel '" + h + "' is not a channel of the image");
+        if (std::none_of(channels.begin(), channels.end(), [&](const ImageChannel& c) { return c.name == h; }))
+            throw Error(path + ": half channel '" + h + "' is not a channel of the image");
     TemporaryFile tmp(path);
     try {
-        Imf::Header header(image.width, image.height);
-        header.compression() = compression.method;
+        Imf::Header header(width, height);
+        header.compression() = method;
         if (compression.zip_level > 0) header.zipCompressionLevel() = compression.zip_level;
         if (compression.dwa_level > 0) header.dwaCompressionLevel() = compression.dwa_level;
         Imf::addCapDate(header, exr_date_now());
-        for (const auto& a : image.attributes) {
+        for (const auto& a : attributes) {
             if (a.name.rfind("oiio:", 0) == 0) continue;
             std::visit(
                 [&](const auto& v) {
@@ -113,22 +101,31 @@ void exr_write(const std::string& path, const FloatImage& image, const ExrStorag
                 },
                 a.value);
         }
-        const size_t nc = image.channels.size();
-        const size_t xstride = nc * sizeof(float), ystride = xstride * size_t(image.width);
+        const size_t npix = size_t(width) * size_t(height);
         Imf::FrameBuffer fb;
-        for (size_t c = 0; c < nc; ++c) {
-            const auto& name = image.channels[c];
-            const bool half = std::find(storage.half_channels.begin(), storage.half_channels.end(), name) !=
-                              storage.half_channels.end();
-            header.channels().insert(name, Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
-            // OpenEXR converts the float slice to the channel's type while it compresses.
-            fb.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(image.pixels.data() + c)),
-                                       xstride, ystride));
+        // OpenEXR writes a slice only in its channel's type: half channels get a plane of halves.
+        std::vector<std::vector<Imath::half>> halves;
+        halves.reserve(channels.size());
+        for (const auto& ch : channels) {
+            const bool half = is_half(ch.name);
+            header.channels().insert(ch.name, Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
+            if (half) {
+                auto& plane = halves.emplace_back(npix);
+                tbb::parallel_for(tbb::blocked_range<size_t>(0, npix, 65536), [&](const tbb::blocked_range<size_t>& r) {
+                    for (size_t i = r.begin(); i < r.end(); ++i) plane[i] = Imath::half(ch.data[i * ch.stride]);
+                });
+                fb.insert(ch.name, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(plane.data()), sizeof(Imath::half),
+                                              sizeof(Imath::half) * size_t(width)));
+            } else {
+                const size_t xs = ch.stride * sizeof(float);
+                fb.insert(ch.name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(ch.data)), xs,
+                                              xs * size_t(width)));
+            }
         }
         {
             Imf::OutputFile file(tmp.path().c_str(), header, exr_threads(storage.threads));
             file.setFrameBuffer(fb);
-            file.writePixels(image.height);
+            file.writePixels(height);
         }
     } catch (const Error&) {
         throw;
@@ -187,9 +184,9 @@ bool png_write_job(PngJob& job) {
 }
 
 int png_filters(const std::string& name, const std::string& path) {
-    static const std::pair<const char*, int> filters[] = {
-        {"adaptive", PNG_ALL_FILTERS}, {"none", PNG_FILTER_NONE},   {"sub", PNG_FILTER_SUB},
-        {"up", PNG_FILTER_UP},         {"average", PNG_FILTER_AVG}, {"paeth", PNG_FILTER_PAETH}};
+    static const std::pair<const char*, int> filters[] = {{"adaptive", PNG_ALL_FILTERS}, {"none", PNG_FILTER_NONE},
+                                                          {"sub", PNG_FILTER_SUB},       {"up", PNG_FILTER_UP},
+                                                          {"average", PNG_FILTER_AVG},   {"paeth", PNG_FILTER_PAETH}};
     for (const auto& [n, f] : filters)
         if (name == n) return f;
     throw Error(path + ": unknown PNG filter '" + name + "' (adaptive, none, sub, up, average, paeth)");
@@ -242,12 +239,7 @@ void png_write(const std::string& path, int width, int height, int nchannels, st
 }
 
 const ImageModule kTable = {
-    &exr_write,
-    &png_write,
-    &ocio_impl::config_text,
-    &ocio_impl::convert,
-    &ocio_impl::display,
-    &ocio_impl::description,
+    &exr_write, &png_write, &ocio_impl::config_text, &ocio_impl::convert, &ocio_impl::display, &ocio_impl::description,
 };
 
 }  // namespace

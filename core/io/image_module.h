@@ -14,15 +14,16 @@
 namespace plateau::io {
 
 struct ImageModule {
-    static constexpr std::uint32_t kAbi = 1;
-    void (*write_exr)(const std::string& path, const FloatImage& image, const ExrStorage& storage);
+    static constexpr std::uint32_t kAbi = 2;
+    void (*write_exr)(const std::string& path, int width, int height, const std::vector<ImageChannel>& channels,
+                      const std::vector<ImageAttribute>& attributes, const ExrStorage& storage);
     void (*write_png)(const std::string& path, int width, int height, int nchannels,
                       std::span<const std::uint8_t> pixels, const std::vector<ImageAttribute>& attributes,
                       const PngStorage& storage);
     std::string (*ocio_config_text)();
     void (*ocio_convert)(std::span<float> rgb, std::string_view from, std::string_view to);
-    void (*ocio_display)(std::span<float> rgb, double exposure_stops, std::string_view from,
-                         std::string_view display, std::string_view view);
+    void (*ocio_display)(std::span<float> rgb, double exposure_stops, std::string_view from, std::string_view display,
+                         std::string_view view);
     std::string (*ocio_description)();
 };
 

@@ -1,8 +1,12 @@
 #include "render/output.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <thread>
 
 #include "common/error.h"
 #include "io/atomic_file.h"
@@ -25,6 +29,25 @@ std::vector<float> render_rgb(const RenderResult& r, const std::string& colorspa
     return rgb;
 }
 
+namespace {
+/// The EXR header of a render: the metadata, its colour space, the spectral layout's attributes.
+std::vector<io::ImageAttribute> exr_attributes(const RenderResult& r, const std::string& colorspace,
+                                               const std::vector<io::ImageAttribute>& metadata) {
+    std::vector<io::ImageAttribute> a = metadata;
+    a.push_back({"oiio:ColorSpace", colorspace});
+    a.push_back(
+        {"plateau:colorspace",
+         colorspace + (colorspace == "lin_rec709" ? " (linear, Rec.709/sRGB primaries, D65)" : " (ACES AP1 linear)")});
+    if (!r.spectral_lambda_nm.empty()) {
+        a.push_back({"spectralLayoutVersion", std::string("1.0")});
+        a.push_back({"emissiveUnits", std::string("W.m^-2.sr^-1")});
+        a.push_back(
+            {"plateau:spectral_units", std::string("relative: a D65 emitter of luminance Y = 1 has S0(560 nm) = 100")});
+    }
+    return a;
+}
+}  // namespace
+
 io::FloatImage render_exr_image(const RenderResult& r, const std::string& colorspace,
                                 const std::vector<io::ImageAttribute>& metadata) {
     std::vector<std::string> names = {"R", "G", "B"};
@@ -40,17 +63,7 @@ io::FloatImage render_exr_image(const RenderResult& r, const std::string& colors
         for (const auto& a : r.aovs) px[c++] = a.second[p];
         for (size_t k = 0; k < ns; ++k) px[c++] = r.spectral[p * ns + k];
     }
-    img.attributes = metadata;
-    img.attributes.push_back({"oiio:ColorSpace", colorspace});
-    img.attributes.push_back(
-        {"plateau:colorspace",
-         colorspace + (colorspace == "lin_rec709" ? " (linear, Rec.709/sRGB primaries, D65)" : " (ACES AP1 linear)")});
-    if (ns) {
-        img.attributes.push_back({"spectralLayoutVersion", std::string("1.0")});
-        img.attributes.push_back({"emissiveUnits", std::string("W.m^-2.sr^-1")});
-        img.attributes.push_back(
-            {"plateau:spectral_units", std::string("relative: a D65 emitter of luminance Y = 1 has S0(560 nm) = 100")});
-    }
+    img.attributes = exr_attributes(r, colorspace, metadata);
     return img;
 }
 
@@ -64,23 +77,87 @@ double auto_exposure_stops(const RenderResult& r) {
     return y[k] > 1e-6 ? std::log2(0.8 / y[k]) : 0.0;
 }
 
+std::vector<std::string> default_half_channels(const std::vector<std::string>& channels) {
+    static const char* const half[] = {"R", "G", "B", "hits", "normal.X", "normal.Y", "normal.Z"};
+    std::vector<std::string> out;
+    for (const auto& c : channels)
+        if (std::find(std::begin(half), std::end(half), c) != std::end(half)) out.push_back(c);
+    return out;
+}
+
+std::vector<std::uint8_t> render_png_pixels(const std::vector<float>& rgb, double exposure_stops) {
+    std::vector<std::uint8_t> px(rgb.size());
+    // In parallel blocks that stay in cache, instead of a display copy of the whole image.
+    constexpr size_t kBlock = 3 * 16384;
+    tbb::parallel_for(size_t(0), (rgb.size() + kBlock - 1) / kBlock, [&](size_t b) {
+        const size_t first = b * kBlock, n = std::min(kBlock, rgb.size() - first);
+        std::vector<float> block(rgb.begin() + long(first), rgb.begin() + long(first + n));
+        io::ocio_display(block, exposure_stops);
+        // floor(v + 0.5) in double is lround(v) for v >= 0, and vectorises.
+        for (size_t i = 0; i < n; ++i)
+            px[first + i] =
+                static_cast<std::uint8_t>(std::floor(double(std::clamp(block[i], 0.0f, 1.0f) * 255.0f) + 0.5));
+    });
+    return px;
+}
+
+std::vector<std::uint8_t> render_png_pixels(const RenderResult& r, double exposure_stops) {
+    return render_png_pixels(render_rgb(r, io::kLinearRec709), exposure_stops);
+}
+
 double write_render_outputs(const RenderResult& r, const OutputSettings& o,
                             const std::vector<io::ImageAttribute>& metadata) {
     double exposure = o.exposure_stops;
-    if (!o.exr.empty()) io::write_exr(o.exr, render_exr_image(r, o.colorspace, metadata), o.compression);
-    if (!o.png.empty()) {
-        if (o.exposure_auto) exposure = auto_exposure_stops(r);
-        std::vector<float> rgb = render_rgb(r, io::kLinearRec709);
-        io::ocio_display(rgb, exposure);
-        std::vector<std::uint8_t> px(rgb.size());
-        for (size_t i = 0; i < rgb.size(); ++i)
-            px[i] = static_cast<std::uint8_t>(std::lround(std::clamp(rgb[i], 0.0f, 1.0f) * 255.0f));
-        auto attrs = metadata;
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%+.3f", exposure);
-        attrs.push_back({"plateau:exposure_stops", std::string(buf)});
-        io::write_png(o.png, r.width, r.height, 3, px, attrs);
+    if (!o.png.empty() && o.exposure_auto) exposure = auto_exposure_stops(r);
+    std::exception_ptr png_error, exr_error;
+    // Linear Rec.709 once: the PNG's input, and the EXR's colour in its default colour space.
+    const bool exr_709 = o.colorspace == io::kLinearRec709;
+    const std::vector<float> lin =
+        !o.png.empty() || (!o.exr.empty() && exr_709) ? render_rgb(r, io::kLinearRec709) : std::vector<float>{};
+    // The PNG (display transform, 8 bits, zlib) on its own thread while the EXR compresses.
+    std::thread png_thread;
+    if (!o.png.empty())
+        png_thread = std::thread([&] {
+            try {
+                const std::vector<std::uint8_t> px = render_png_pixels(lin, exposure);
+                auto attrs = metadata;
+                char buf[64];
+                std::snprintf(buf, sizeof buf, "%+.3f", exposure);
+                attrs.push_back({"plateau:exposure_stops", std::string(buf)});
+                io::PngStorage storage;
+                storage.level = o.png_level;
+                io::write_png(o.png, r.width, r.height, 3, px, attrs, storage);
+            } catch (...) {
+                png_error = std::current_exception();
+            }
+        });
+    try {
+        if (!o.exr.empty()) {
+            // Written straight from the render's planes: no interleaved copy of the image.
+            const std::vector<float> other = exr_709 ? std::vector<float>{} : render_rgb(r, o.colorspace);
+            const std::vector<float>& rgb = exr_709 ? lin : other;
+            std::vector<io::ImageChannel> channels = {
+                {"R", rgb.data(), 3}, {"G", rgb.data() + 1, 3}, {"B", rgb.data() + 2, 3}};
+            for (const auto& [name, plane] : r.aovs) channels.push_back({name, plane.data(), 1});
+            const size_t ns = r.spectral_lambda_nm.size();
+            for (size_t k = 0; k < ns; ++k)
+                channels.push_back({spectral_channel_name(r.spectral_lambda_nm[k]), r.spectral.data() + k, ns});
+            std::vector<std::string> names;
+            for (const auto& c : channels) names.push_back(c.name);
+            io::ExrStorage storage;
+            storage.compression = o.compression;
+            if (o.precision == "half")
+                storage.half_channels = names;
+            else if (o.precision != "float")
+                storage.half_channels = default_half_channels(names);
+            io::write_exr(o.exr, r.width, r.height, channels, exr_attributes(r, o.colorspace, metadata), storage);
+        }
+    } catch (...) {
+        exr_error = std::current_exception();
     }
+    if (png_thread.joinable()) png_thread.join();
+    if (exr_error) std::rethrow_exception(exr_error);
+    if (png_error) std::rethrow_exception(png_error);
     if (!o.ocio.empty()) io::write_ocio_config(o.ocio);
     return exposure;
 }

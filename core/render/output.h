@@ -4,6 +4,7 @@
 // file and a rename.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -15,10 +16,29 @@ namespace plateau::render {
 struct OutputSettings {
     std::string exr, png, ocio;             ///< paths ("" = not written)
     std::string colorspace = "lin_rec709";  ///< or "ACEScg"
-    std::string compression = "zip";        ///< EXR compression as OIIO names it (zip, zips, piz, dwaa, none)
-    double exposure_stops = 0;              ///< PNG exposure
-    bool exposure_auto = false;             ///< PNG: map the 99th percentile of luminance to 0.8
+    /// EXR compression (io::exr_compressions(); zip/zips/dwaa/dwab may carry a level, "zip:4").
+    /// The defaults are measured in docs/render.md ("EXR storage").
+    std::string compression = "zips:1";
+    /// EXR channel precision: "auto" (half where 11 bits suffice: default_half_channels),
+    /// "float" (every channel 32-bit) or "half" (every channel 16-bit).
+    std::string precision = "auto";
+    int png_level = 3;           ///< PNG zlib level 0..9 (pixels are the same at every level; filter "sub")
+    double exposure_stops = 0;   ///< PNG exposure
+    bool exposure_auto = false;  ///< PNG: map the 99th percentile of luminance to 0.8
 };
+
+/// The EXR channels stored as half floats under precision "auto": R, G, B (scene-linear colour:
+/// 11 significant bits, relative error ≤ 2^-11, far below a visible difference), normal.X/Y/Z
+/// (unit vectors, error ≤ 5e-4) and hits (whole numbers below 2048 are exact). thickness_nm,
+/// depth, film_id and the spectral channels stay float: thickness and depth need more than 11
+/// bits (1 nm at 2 µm), film ids above 2048 would not be exact.
+std::vector<std::string> default_half_channels(const std::vector<std::string>& channels);
+
+/// The PNG's 8-bit sRGB pixels: linear Rec.709 (`linear_rec709`, 3 floats per pixel) through
+/// the exposure and the OCIO sRGB display transform.
+std::vector<std::uint8_t> render_png_pixels(const std::vector<float>& linear_rec709, double exposure_stops);
+/// The same from the render's XYZ.
+std::vector<std::uint8_t> render_png_pixels(const RenderResult& r, double exposure_stops);
 
 /// Converts the render's XYZ to the working colour space through OCIO; 3 floats per pixel.
 std::vector<float> render_rgb(const RenderResult& r, const std::string& colorspace);
@@ -31,7 +51,8 @@ io::FloatImage render_exr_image(const RenderResult& r, const std::string& colors
 /// The exposure (stops) that auto-exposure would choose.
 double auto_exposure_stops(const RenderResult& r);
 
-/// Writes the requested files; returns the PNG exposure used.
+/// Writes the requested files — the PNG on its own thread while OpenEXR compresses the EXR on
+/// every core; returns the PNG exposure used.
 double write_render_outputs(const RenderResult& r, const OutputSettings& o,
                             const std::vector<io::ImageAttribute>& metadata);
 

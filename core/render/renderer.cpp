@@ -306,10 +306,17 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     const bool aov_t = wants("thickness_nm"), aov_h = wants("hits"), aov_d = wants("depth"), aov_f = wants("film_id"),
                aov_n = wants("normal");
     const bool any_aov = !rs.shortcuts.skip_unused_aovs || aov_t || aov_h || aov_d || aov_f || aov_n;
+    // Only the planes that are kept (each is npix floats of fresh memory).
     std::vector<float> a_t, a_h, a_d, a_f, a_nx, a_ny, a_nz;
-    if (any_aov) {
-        for (auto* v : {&a_t, &a_h, &a_d, &a_f, &a_nx, &a_ny, &a_nz}) v->assign(npix, 0.0f);
-    }
+    const bool all_aovs = !rs.shortcuts.skip_unused_aovs;
+    for (auto [v, on] : {std::pair{&a_t, aov_t},
+                         {&a_h, aov_h},
+                         {&a_d, aov_d},
+                         {&a_f, aov_f},
+                         {&a_nx, aov_n},
+                         {&a_ny, aov_n},
+                         {&a_nz, aov_n}})
+        if (on || all_aovs) v->assign(npix, 0.0f);
     if (rs.spectral) {
         res.spectral_lambda_nm = S.path->nodes_nm();
         res.spectral.assign(npix * S.N, 0.0f);
@@ -342,13 +349,14 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                     if (int(s.hits.size()) > rs.max_hits) s.hits.resize(size_t(rs.max_hits));
                     const bool aov_sample = smp == 0 && any_aov;
                     if (aov_sample) {
-                        a_h[p] = float(s.hits.size());
-                        a_f[p] = -1.0f;
+                        if (!a_h.empty()) a_h[p] = float(s.hits.size());
+                        if (!a_f.empty()) a_f[p] = -1.0f;
                         if (!s.hits.empty()) {
                             const SurfaceHit& f = s.hits.front();
-                            a_d[p] = float(f.t);
-                            a_f[p] = float(f.film);
-                            a_nx[p] = float(f.normal.x), a_ny[p] = float(f.normal.y), a_nz[p] = float(f.normal.z);
+                            if (!a_d.empty()) a_d[p] = float(f.t);
+                            if (!a_f.empty()) a_f[p] = float(f.film);
+                            if (!a_nx.empty())
+                                a_nx[p] = float(f.normal.x), a_ny[p] = float(f.normal.y), a_nz[p] = float(f.normal.z);
                         }
                     }
                     if (s.hits.empty() && rs.shortcuts.skip_misses && !spec) {
@@ -363,7 +371,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                     else
                         trace_rgb(S, scene, rs, s, camera.origin(), d, out, counters);
                     // The tracer evaluated the first film's thickness already: no second noise lookup.
-                    if (aov_sample && !s.hits.empty()) a_t[p] = float(s.first_thickness_nm);
+                    if (aov_sample && !s.hits.empty() && !a_t.empty()) a_t[p] = float(s.first_thickness_nm);
                 }
                 const double inv = 1.0 / rs.samples_per_pixel;
                 for (int c = 0; c < 3; ++c) res.xyz[3 * p + c] = float(out.xyz[c] * inv);

@@ -183,8 +183,10 @@ void parse_output(JsonObject o, SceneSettings& s) {
         }
     s.render.spectral = o.get_bool("spectral", s.render.spectral);
     out.colorspace = o.get_choice("colorspace", out.colorspace, {"lin_rec709", "ACEScg"});
-    out.compression = o.get_choice("compression", out.compression,
-                                   {"zip", "zips", "piz", "pxr24", "b44", "dwaa", "dwab", "rle", "none"});
+    out.compression = o.get_string("compression", out.compression);
+    if (const std::string why = io::exr_compression_problem(out.compression); !why.empty()) o.fail("compression", why);
+    out.precision = o.get_choice("precision", out.precision, {"auto", "float", "half"});
+    out.png_level = int(o.get_int("png_level", out.png_level, 0, 9));
     if (const nlohmann::json* e = o.get_raw("exposure")) {
         if (e->is_string() && e->get<std::string>() == "auto")
             out.exposure_auto = true;

@@ -9,3 +9,6 @@ target_link_libraries(bench_geometry PRIVATE plateau::core plateau_compile_optio
 
 add_executable(bench_vertex_colours vertex_colours_bench.cpp)
 target_link_libraries(bench_vertex_colours PRIVATE plateau::core plateau_compile_options benchmark::benchmark benchmark::benchmark_main)
+
+add_executable(bench_image_write image_write_bench.cpp)
+target_link_libraries(bench_image_write PRIVATE plateau::core plateau_compile_options benchmark::benchmark benchmark::benchmark_main)

@@ -2,9 +2,10 @@
 // The C API only: skip Open MPI's / MPICH's deprecated C++ bindings.
 #define OMPI_SKIP_MPICXX 1
 #define MPICH_SKIP_MPICXX 1
+#include "cli/mpi_module.h"
+
 #include <mpi.h>
 
-#include "cli/mpi_module.h"
 #include "common/module.h"
 
 namespace plateau::cli::mpi {
@@ -81,8 +82,8 @@ std::vector<std::int64_t> broadcast(const std::vector<std::int64_t>& from_root) 
 
 double wtime() { return MPI_Wtime(); }
 
-const MpiModule kTable = {&mpi_init,     &mpi_finalize, &mpi_abort, &gather_floats, &gather_doubles,
-                          &send_floats,  &recv_floats,  &broadcast, &wtime};
+const MpiModule kTable = {&mpi_init,    &mpi_finalize, &mpi_abort, &gather_floats, &gather_doubles,
+                          &send_floats, &recv_floats,  &broadcast, &wtime};
 
 }  // namespace
 

@@ -33,6 +33,13 @@ endforeach()
 plateau_cli_test(render_missing_scene EXIT 2 STDERR "nope.json: cannot read the scene file \\(no such file\\)" ARGS render nope.json)
 plateau_cli_test(render_unknown_preset EXIT 2 STDERR "--preset: 'cube': unknown preset" ARGS render --preset cube)
 plateau_cli_test(render_bad_set EXIT 2 STDERR "--set: 'camera.width'" ARGS render --preset hypercube --set camera.width)
+# EXR storage: a compression with its level and the channel precision; a bad level is refused.
+plateau_cli_test(render_exr_storage EXIT 0 STDOUT "wrote EXR" EXISTS tiny.exr
+  ARGS render ${_scenes}/tiny.json --set output.compression=piz --set output.precision=float --set output.png_level=9 --out .)
+plateau_cli_test(render_bad_compression_level EXIT 2 STDERR "output.compression: 'zip:12': zlib level"
+  NOT_EXISTS tiny.exr tiny.png ARGS render ${_scenes}/tiny.json --set output.compression=zip:12 --out .)
+plateau_cli_test(render_bad_precision EXIT 2 STDERR "output.precision: 'double'" NOT_EXISTS tiny.exr tiny.png
+  ARGS render ${_scenes}/tiny.json --set output.precision=double --out .)
 plateau_cli_test(render_set_out_of_range EXIT 2 STDERR "camera.fov_deg: 200 is out of range"
   NOT_EXISTS hypercube.png ARGS render --preset hypercube --set camera.fov_deg=200)
 

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "common/error.h"
 #include "io/atomic_file.h"
@@ -79,4 +81,83 @@ TEST(ImageIo, PngWrittenWithLibpngReadsBackThroughOiio) {
     EXPECT_EQ(back.width, 8);
     EXPECT_EQ(back.nchannels(), 3);
     EXPECT_NEAR(back.at(3, 1, 2), 200.0f / 255.0f, 1e-6);
+}
+
+TEST(ImageIo, ExrCompressionLevelsParseAndBadOnesNameTheText) {
+    const auto zips = io::parse_exr_compression("zips:1", "output.compression");
+    EXPECT_EQ(zips.name, "zips");
+    EXPECT_EQ(zips.zip_level, 1);
+    const auto dwaa = io::parse_exr_compression("dwaa:90", "output.compression");
+    EXPECT_EQ(dwaa.dwa_level, 90.0f);
+    EXPECT_EQ(io::parse_exr_compression("piz", "x").zip_level, -1);
+    EXPECT_EQ(io::exr_compression_problem("zip:4"), "");
+    for (const char* bad : {"zip:12", "zip:0", "piz:3", "dwaa:0", "dwaa:2000", "lzw", "zip:", "zips:x"}) {
+        EXPECT_NE(io::exr_compression_problem(bad).find(std::string("'") + bad + "'"), std::string::npos) << bad;
+        try {
+            io::parse_exr_compression(bad, "output.compression");
+            ADD_FAILURE() << bad << " was accepted";
+        } catch (const Error& e) {
+            EXPECT_EQ(std::string(e.what()).rfind("output.compression: '", 0), 0u) << e.what();
+        }
+    }
+}
+
+TEST(ImageIo, HalfChannelsKeepElevenBitsFloatChannelsStayExact) {
+    // IEEE 754-2008 binary16 keeps 11 significant bits: relative rounding error <= 2^-11;
+    // the float channels of the same file come back bit for bit, with every lossless compression.
+    io::FloatImage img(16, 8, {"R", "G", "B", "thickness_nm", "depth"});
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 16; ++x)
+            for (int c = 0; c < 5; ++c) img.at(x, y, c) = float(1000.0 + 100.0 * c + x + y / 3.0) / 7.0f;
+    for (const char* compression : {"none", "rle", "zips", "zips:1", "zip", "zip:9", "piz"}) {
+        io::ExrStorage storage;
+        storage.compression = compression;
+        storage.half_channels = {"R", "G", "B"};
+        const auto path = scratch(std::string("half_") + compression + ".exr").string();
+        io::write_exr(path, img, storage);
+        const auto back = io::read_image(path);
+        int rounded = 0;
+        for (const auto& name : img.channels) {
+            const int a = img.channel_index(name), b = back.channel_index(name);
+            ASSERT_GE(b, 0) << name;
+            const bool half = name.size() == 1;
+            for (int y = 0; y < 8; ++y)
+                for (int x = 0; x < 16; ++x) {
+                    const float v = img.at(x, y, a), w = back.at(x, y, b);
+                    if (half) {
+                        EXPECT_LE(std::abs(w - v), v * 0x1p-11f) << compression << " " << name;
+                        rounded += w != v;
+                    } else {
+                        EXPECT_EQ(w, v) << compression << " " << name;
+                    }
+                }
+        }
+        EXPECT_GT(rounded, 0) << compression << ": the half channels were stored as floats";
+    }
+    io::ExrStorage storage;
+    storage.half_channels = {"thickness"};
+    EXPECT_THROW(io::write_exr(scratch("bad_half.exr").string(), img, storage), Error);
+    EXPECT_FALSE(fs::exists(scratch("bad_half.exr")));
+}
+
+TEST(ImageIo, ChannelsWrittenInPlaceFromStridedPlanes) {
+    // write_exr straight from memory: an interleaved RGB buffer (stride 3) and a plane (stride 1).
+    const int w = 5, h = 3;
+    std::vector<float> rgb(3 * w * h), plane(w * h);
+    for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = float(i) + 0.25f;
+    for (size_t i = 0; i < plane.size(); ++i) plane[i] = 1000.0f + float(i);
+    const auto path = scratch("planes.exr").string();
+    io::write_exr(
+        path, w, h,
+        {{"R", rgb.data(), 3}, {"G", rgb.data() + 1, 3}, {"B", rgb.data() + 2, 3}, {"depth", plane.data(), 1}},
+        {{"plateau:scheme", std::string("rgb2")}}, {});
+    const auto back = io::read_image(path);
+    ASSERT_EQ(back.width, w);
+    ASSERT_EQ(back.height, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const size_t p = size_t(y) * w + x;
+            EXPECT_EQ(back.at(x, y, back.channel_index("G")), rgb[3 * p + 1]);
+            EXPECT_EQ(back.at(x, y, back.channel_index("depth")), plane[p]);
+        }
 }

@@ -233,3 +233,59 @@ TEST(RenderOutput, WritesThroughATemporaryFileAndLeavesNothingOnFailure) {
     EXPECT_THROW(write_render_outputs(r, o, {}), Error);
     EXPECT_FALSE(fs::exists(dir / "missing"));
 }
+
+TEST(RenderOutput, DefaultPrecisionStoresColourAndNormalsHalfThicknessDepthAndSpectraFloat) {
+    // Half floats (IEEE 754-2008 binary16, 11 significant bits) would round a 1 µm thickness to
+    // 0.5 nm steps and a depth of 10 to 0.008: thickness_nm, depth, film_id and the spectral
+    // channels are written as floats and read back exactly; colour within 2^-11 relative.
+    const std::vector<std::string> all = {"R",       "G",        "B",        "thickness_nm", "hits",           "depth",
+                                          "film_id", "normal.X", "normal.Y", "normal.Z",     "S0.380,000000nm"};
+    EXPECT_EQ(default_half_channels(all),
+              (std::vector<std::string>{"R", "G", "B", "hits", "normal.X", "normal.Y", "normal.Z"}));
+
+    Planes planes;
+    planes.z = {0, -1};
+    RayTracer tracer(&planes, nullptr);
+    HalfSky sky;
+    FilmScene scene{&tracer, &sky, [](int f, const V3d&) { return 1234.567 + f; }};
+    auto s = spectral::make_scheme("uniform5", {});
+    RenderSettings rs;
+    rs.aovs = {"thickness_nm", "depth", "normal"};
+    rs.spectral = true;
+    const auto r = render_image(looking_down_z(0, 8, 8), scene, *s, rs);
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("plateau_render_prec_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    for (const char* precision : {"auto", "float"}) {
+        OutputSettings o;
+        o.exr = (dir / (std::string(precision) + ".exr")).string();
+        o.precision = precision;
+        write_render_outputs(r, o, {});
+        const auto back = io::read_image(o.exr);
+        const auto img = render_exr_image(r, "lin_rec709", {});
+        int rounded = 0;
+        for (const auto& name : img.channels) {
+            const int a = img.channel_index(name), b = back.channel_index(name);
+            ASSERT_GE(b, 0) << name;
+            const bool half = std::string(precision) == "auto" && (name.size() == 1 || name.rfind("normal.", 0) == 0);
+            for (int y = 0; y < 8; ++y)
+                for (int x = 0; x < 8; ++x) {
+                    const float v = img.at(x, y, a), w = back.at(x, y, b);
+                    if (half) {
+                        EXPECT_LE(std::abs(w - v), std::abs(v) * 0x1p-11f) << name;
+                        rounded += w != v;
+                    } else {
+                        EXPECT_EQ(w, v) << precision << " " << name;
+                    }
+                }
+        }
+        if (std::string(precision) == "auto") {
+            EXPECT_GT(rounded, 0);
+        }
+    }
+    OutputSettings o;
+    o.exr = (dir / "bad.exr").string();
+    o.compression = "zip:12";
+    EXPECT_THROW(write_render_outputs(r, o, {}), Error);
+    EXPECT_FALSE(fs::exists(o.exr));
+}
