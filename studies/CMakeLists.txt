@@ -10,11 +10,14 @@ add_library(plateau_cli STATIC
   cli/mpi_session.cpp
   images/images_command.cpp
   schemes/schemes_command.cpp
+  design/design_command.cpp
   sampling/study_command.cpp
   sampling/sampling_command.cpp
   stress/stress_command.cpp
   cluster/cluster_options.cpp
   cluster/cluster_command.cpp
+  cluster/cluster_info.cpp
+  cluster/evolve_command.cpp
   thickness/thickness_command.cpp
   view/view_command.cpp
 )

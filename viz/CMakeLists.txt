@@ -7,6 +7,9 @@ plateau_add_module(viz
   figure.cpp
   vtp_writer.cpp
   viewer.cpp
+  view_pipeline.cpp
+  view_recolour.cpp
+  view_export.cpp
   viz_module.cpp
 )
 target_include_directories(plateau_module_viz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "io/atomic_file.h"
 
 namespace plateau::geometry {
@@ -135,8 +136,8 @@ EvolverMesh read_evolver(const std::string& off_path, const std::string& bodies_
         throw FileError(
             path, at(),
             "expected three counts 'vertices faces edges', found " + std::to_string(tok.size()) + " values");
-    const long nv = integer(tok[0], path, at(), "vertex count", 0, 100'000'000);
-    const long nf = integer(tok[1], path, at(), "face count", 0, 100'000'000);
+    const long nv = integer(tok[0], path, at(), "vertex count", 0, limits::kMaxMeshVertices);
+    const long nf = integer(tok[1], path, at(), "face count", 0, limits::kMaxMeshFaces);
     integer(tok[2], path, at(), "edge count", 0, 1'000'000'000);
     if (nv < 3)
         throw FileError(path, at(), "vertex count " + std::to_string(nv) + ": a mesh needs at least 3 vertices");
@@ -162,21 +163,23 @@ EvolverMesh read_evolver(const std::string& off_path, const std::string& bodies_
     }
     std::vector<long> face_line(nf);
     std::vector<std::vector<int>> faces(nf);
+    std::vector<long> seen_in_face(static_cast<size_t>(nv), -1);  // repeated-vertex check in O(n) per face
     for (long k = 0; k < nf; ++k) {
         if (!next())
             throw FileError(path, static_cast<long>(lines.size()),
                             "unexpected end of file after " + std::to_string(k) + " of the " + std::to_string(nf) +
                                 " faces the header declares");
         const std::string what = "face " + std::to_string(k);
-        const long n = integer(tok[0], path, at(), what + " vertex count", 3, 1'000'000);
+        const long n = integer(tok[0], path, at(), what + " vertex count", 3, limits::kMaxPolygonVertices);
         if (static_cast<long>(tok.size()) != n + 1)
             throw FileError(path, at(),
                             what + ": the line says " + std::to_string(n) + " vertices but lists " +
                                 std::to_string(tok.size() - 1));
         for (long j = 1; j <= n; ++j) {
             const long v = integer(tok[j], path, at(), what + ": vertex index", 0, nv - 1);
-            if (std::count(faces[k].begin(), faces[k].end(), static_cast<int>(v)))
+            if (seen_in_face[static_cast<size_t>(v)] == k)
                 throw FileError(path, at(), what + ": vertex " + std::to_string(v) + " appears twice");
+            seen_in_face[static_cast<size_t>(v)] = k;
             faces[k].push_back(static_cast<int>(v));
         }
         face_line[k] = at();
@@ -186,6 +189,18 @@ EvolverMesh read_evolver(const std::string& off_path, const std::string& bodies_
                         "unexpected content after the " + std::to_string(nf) + " faces the header declares: '" +
                             printable(tok[0]) + "'");
     m.facet_count = static_cast<size_t>(nf);
+
+    if (bodies_arg.empty() && !std::filesystem::exists(m.bodies_path)) {
+        // No bodies CSV beside the OFF file: every facet is an open film (air on both sides).
+        m.bodies_path.clear();
+        for (long k = 0; k < nf; ++k)
+            for (size_t j = 1; j + 1 < faces[k].size(); ++j) {
+                m.triangles.push_back({faces[k][0], faces[k][j], faces[k][j + 1]});
+                m.front_back.push_back({0, 0});
+                m.lines.push_back(face_line[k]);
+            }
+        return m;
+    }
 
     // Bodies CSV.
     const std::string& bpath = m.bodies_path;
@@ -224,16 +239,17 @@ EvolverMesh read_evolver(const std::string& off_path, const std::string& bodies_
                             "more rows than the " + std::to_string(nf) + " facets of " + off_path +
                                 " (the bodies CSV must have one row per facet)");
         const long idx = integer(f[0], bpath, ln, "facet_index", 0, nf - 1);
-        const long front = integer(f[1], bpath, ln, "frontbody", 0, 1'000'000);
-        const long back = integer(f[2], bpath, ln, "backbody", 0, 1'000'000);
+        const long front = integer(f[1], bpath, ln, "frontbody", 0, limits::kMaxBodyIndex);
+        const long back = integer(f[2], bpath, ln, "backbody", 0, limits::kMaxBodyIndex);
         if (body_line[idx])
             throw FileError(bpath, ln,
                             "facet_index " + std::to_string(idx) + " appears twice (first at line " +
                                 std::to_string(body_line[idx]) + ")");
-        if (front == back)
+        if (front == back && front != 0)
             throw FileError(bpath, ln,
                             "facet " + std::to_string(idx) + ": frontbody and backbody are both " +
-                                std::to_string(front) + " (a film separates two different bodies)");
+                                std::to_string(front) +
+                                " (a film separates two different bodies; 0,0 is an open film with air on both sides)");
         body[idx] = {static_cast<int>(front), static_cast<int>(back)};
         body_line[idx] = ln;
         ++rows;

@@ -22,17 +22,25 @@
 namespace plateau::geometry {
 class Cluster;
 }
+namespace plateau::thickness {
+class DrainageField;
+struct DrainageState;
+}  // namespace plateau::thickness
 
 namespace plateau::render {
 
 struct ClusterSettings {
-    std::string spec = "120cell";  ///< a cluster name (5cell, 8cell, 120cell, ...) or a mesh file
-    std::string bodies;            ///< the bodies CSV of a mesh file ("" = beside it)
+    std::string spec =
+        "120cell";       ///< a cluster name (5cell, 8cell, 120cell, ...) or a file (.fe, .dmp, .off, .ply, .obj)
+    std::string bodies;  ///< the bodies CSV of a mesh file ("" = beside it)
     double scale = 1;
     Imath::V3d position{0, 0, 0};
     int pole = -1;
     std::array<double, 6> rotate4d_deg{};          ///< xy, xz, xw, yz, yw, zw
     std::array<double, 4> quaternion{1, 0, 0, 0};  ///< left multiplication after rotate4d
+    char up = 'y';                                 ///< files: the file's axis that points up ('x', 'y', 'z')
+    std::string evolve;             ///< a Surface Evolver datafile: commands Evolver runs first ("" = none)
+    double evolve_timeout_s = 600;  ///< seconds before that Evolver run fails
 };
 
 struct SceneSettings {
@@ -83,6 +91,11 @@ struct BuiltScene {
     /// world point to its material point in frame 0.
     std::vector<int> reference_film;
     std::function<Imath::V3d(const Imath::V3d&)> to_material;
+    /// film.thickness.model = drainage: the solver on the films' meshes (one for every frame of a
+    /// sequence) and its solution at this scene's time; the thickness is looked up on it.
+    std::shared_ptr<const thickness::DrainageField> drainage;
+    std::shared_ptr<const thickness::DrainageState> drainage_state;
+    double drainage_solve_s = 0;  ///< wall time of building and solving the drainage for this scene
     FilmScene scene() const;
     ~BuiltScene();
     BuiltScene();
@@ -100,11 +113,28 @@ struct AnimationFrame {
     std::array<double, 6> rotate4d_per_frame_deg{};
     double drift_per_frame = 0;
     const BuiltScene* reference = nullptr;  ///< frame 0 (built with build_scene(s))
+    /// Drainage: this frame's time since the films formed (unset: the scene's film.thickness.time_s).
+    /// The solution is the reference's solver at that time, carried with the material points.
+    std::optional<double> time_s;
 };
 BuiltScene build_scene(const SceneSettings& s, const AnimationFrame& frame);
 
 /// The scheme of a scene (its render settings' scheme, illuminant, observer, ior, threshold).
+/// `auto:TOL` needs the built scene (the overload below); here it is an error.
 std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const std::string& scheme_spec);
+/// The same for a built scene, resolving `auto:TOL` to the cheapest scheme that keeps ΔE00 ≤ TOL
+/// over the scene's own range of thickness and incidence (render/auto_scheme.h); `explanation`,
+/// when given, receives what was chosen and why (empty for other specs).
+std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const BuiltScene& built,
+                                                    const std::string& scheme_spec, std::string* explanation = nullptr);
+/// Checks a scene's scheme spec without building anything (auto:TOL: its tolerance).
+void validate_scene_scheme(const SceneSettings& s, const std::string& scheme_spec);
+
+/// A hash (16 hex digits, FNV-1a 64) of everything that decides a render's pixels: the effective
+/// scene (after overrides) without output names, threads and progress, plus `extra` (the
+/// animation options). Stored as plateau:settings_hash; a sequence re-renders frames whose hash
+/// differs.
+std::string settings_hash(const SceneSettings& s, const std::string& extra);
 
 /// Header metadata of a render: scheme, nodes, polarisation, seed, timings, version, scene.
 std::vector<io::ImageAttribute> render_metadata(const SceneSettings& s, const RenderResult& r);

@@ -12,3 +12,6 @@ target_link_libraries(bench_vertex_colours PRIVATE plateau::core plateau_compile
 
 add_executable(bench_image_write image_write_bench.cpp)
 target_link_libraries(bench_image_write PRIVATE plateau::core plateau_compile_options benchmark::benchmark benchmark::benchmark_main)
+
+add_executable(bench_render render_bench.cpp)
+target_link_libraries(bench_render PRIVATE plateau::core plateau_compile_options benchmark::benchmark benchmark::benchmark_main)

@@ -115,9 +115,10 @@ void BM_RenderOutputs(benchmark::State& state, const Render& (*image)(), const c
 
 }  // namespace
 
-#define PLATEAU_OUTPUTS_BENCH(img, c)                                                                    \
-    BENCHMARK_CAPTURE(BM_RenderOutputs, img##_##c, &img, #c)->Unit(benchmark::kMillisecond)              \
-        ->MeasureProcessCPUTime()                                                                        \
+#define PLATEAU_OUTPUTS_BENCH(img, c)                        \
+    BENCHMARK_CAPTURE(BM_RenderOutputs, img##_##c, &img, #c) \
+        ->Unit(benchmark::kMillisecond)                      \
+        ->MeasureProcessCPUTime()                            \
         ->UseRealTime()
 BENCHMARK_CAPTURE(BM_RenderOutputs, hypercube_zips_level1, &hypercube, "zips:1")
     ->Unit(benchmark::kMillisecond)
@@ -136,9 +137,11 @@ PLATEAU_OUTPUTS_BENCH(cell120, zip);
 PLATEAU_OUTPUTS_BENCH(cell120, rle);
 PLATEAU_OUTPUTS_BENCH(cell120, piz);
 
-#define PLATEAU_EXR_BENCH(img, c)                                                                     \
-    BENCHMARK_CAPTURE(BM_ExrWrite, img##_##c, &img, #c)->DenseRange(0, 2)->Unit(benchmark::kMillisecond) \
-        ->MeasureProcessCPUTime()                                                                        \
+#define PLATEAU_EXR_BENCH(img, c)                       \
+    BENCHMARK_CAPTURE(BM_ExrWrite, img##_##c, &img, #c) \
+        ->DenseRange(0, 2)                              \
+        ->Unit(benchmark::kMillisecond)                 \
+        ->MeasureProcessCPUTime()                       \
         ->UseRealTime()
 PLATEAU_EXR_BENCH(hypercube, none);
 PLATEAU_EXR_BENCH(hypercube, zips);

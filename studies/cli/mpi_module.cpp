@@ -6,6 +6,9 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <cstdlib>
+
 #include "common/module.h"
 
 namespace plateau::cli::mpi {
@@ -32,20 +35,47 @@ template <>
 MPI_Datatype mpi_type<double>() {
     return MPI_DOUBLE;
 }
+template <>
+MPI_Datatype mpi_type<std::int64_t>() {
+    return MPI_INT64_T;
+}
+
+// Messages of any length: MPI counts are int, so a buffer travels as its 64-bit length and
+// then in pieces of at most kChunk elements (a 4K spectral render with AOVs is ~3.4e9 floats).
+// PLATEAU_TEST_MPI_CHUNK makes the pieces small, so tests cross piece boundaries on small images.
+const std::int64_t kChunk = [] {
+    const char* v = std::getenv("PLATEAU_TEST_MPI_CHUNK");
+    const long long n = v ? std::atoll(v) : 0;
+    return n > 0 ? std::int64_t(n) : std::int64_t(1) << 28;
+}();
+
+template <class T>
+void send_all(const std::vector<T>& data, int to, int tag) {
+    const std::int64_t n = std::int64_t(data.size());
+    MPI_Send(&n, 1, MPI_INT64_T, to, tag, MPI_COMM_WORLD);
+    for (std::int64_t at = 0; at < n; at += kChunk)
+        MPI_Send(data.data() + at, int(std::min(kChunk, n - at)), mpi_type<T>(), to, tag, MPI_COMM_WORLD);
+}
+
+template <class T>
+void recv_all(std::vector<T>& out, int from, int tag, size_t offset) {
+    std::int64_t n = 0;
+    MPI_Recv(&n, 1, MPI_INT64_T, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    out.resize(offset + size_t(n));
+    for (std::int64_t at = 0; at < n; at += kChunk)
+        MPI_Recv(out.data() + offset + at, int(std::min(kChunk, n - at)), mpi_type<T>(), from, tag, MPI_COMM_WORLD,
+                 MPI_STATUS_IGNORE);
+}
 
 template <class T>
 std::vector<T> gather(const std::vector<T>& mine, int rank, int size) {
-    const int n = int(mine.size());
-    std::vector<int> counts(static_cast<size_t>(size), 0), displs(static_cast<size_t>(size), 0);
-    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-    std::vector<T> all;
-    if (rank == 0) {
-        long total = 0;
-        for (int r = 0; r < size; ++r) displs[size_t(r)] = int(total), total += counts[size_t(r)];
-        all.resize(size_t(total));
+    constexpr int kTag = 7001;
+    if (rank != 0) {
+        send_all(mine, 0, kTag);
+        return {};
     }
-    MPI_Gatherv(mine.data(), n, mpi_type<T>(), all.data(), counts.data(), displs.data(), mpi_type<T>(), 0,
-                MPI_COMM_WORLD);
+    std::vector<T> all = mine;
+    for (int r = 1; r < size; ++r) recv_all(all, r, kTag, all.size());
     return all;
 }
 
@@ -55,35 +85,38 @@ std::vector<float> gather_floats(const std::vector<float>& mine, int rank, int s
 std::vector<double> gather_doubles(const std::vector<double>& mine, int rank, int size) {
     return gather(mine, rank, size);
 }
-
-void send_floats(const std::vector<float>& data, int to, int tag) {
-    const long n = long(data.size());
-    MPI_Send(&n, 1, MPI_LONG, to, tag, MPI_COMM_WORLD);
-    MPI_Send(data.data(), int(n), MPI_FLOAT, to, tag, MPI_COMM_WORLD);
+std::vector<std::int64_t> gather_int64s(const std::vector<std::int64_t>& mine, int rank, int size) {
+    return gather(mine, rank, size);
 }
+
+void send_floats(const std::vector<float>& data, int to, int tag) { send_all(data, to, tag); }
+void send_int64s(const std::vector<std::int64_t>& data, int to, int tag) { send_all(data, to, tag); }
 
 std::vector<float> recv_floats(int from, int tag) {
     std::vector<float> out;
-    long n = 0;
-    MPI_Recv(&n, 1, MPI_LONG, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    out.resize(size_t(n));
-    MPI_Recv(out.data(), int(n), MPI_FLOAT, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    recv_all(out, from, tag, 0);
+    return out;
+}
+std::vector<std::int64_t> recv_int64s(int from, int tag) {
+    std::vector<std::int64_t> out;
+    recv_all(out, from, tag, 0);
     return out;
 }
 
 std::vector<std::int64_t> broadcast(const std::vector<std::int64_t>& from_root) {
     std::vector<std::int64_t> v = from_root;
-    long n = long(v.size());
-    MPI_Bcast(&n, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+    std::int64_t n = std::int64_t(v.size());
+    MPI_Bcast(&n, 1, MPI_INT64_T, 0, MPI_COMM_WORLD);
     v.resize(size_t(n));
-    MPI_Bcast(v.data(), int(n), MPI_INT64_T, 0, MPI_COMM_WORLD);
+    for (std::int64_t at = 0; at < n; at += kChunk)
+        MPI_Bcast(v.data() + at, int(std::min(kChunk, n - at)), MPI_INT64_T, 0, MPI_COMM_WORLD);
     return v;
 }
 
 double wtime() { return MPI_Wtime(); }
 
-const MpiModule kTable = {&mpi_init,    &mpi_finalize, &mpi_abort, &gather_floats, &gather_doubles,
-                          &send_floats, &recv_floats,  &broadcast, &wtime};
+const MpiModule kTable = {&mpi_init,    &mpi_finalize, &mpi_abort,   &gather_floats, &gather_doubles, &gather_int64s,
+                          &send_floats, &recv_floats,  &send_int64s, &recv_int64s,   &broadcast,      &wtime};
 
 }  // namespace
 
