@@ -103,8 +103,9 @@ add_library(plateau_core SHARED
 target_include_directories(plateau_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(plateau_core
-  PUBLIC Imath::Imath nlohmann_json::nlohmann_json
-  PRIVATE plateau_compile_options TBB::tbb Threads::Threads NLopt::nlopt Eigen3::Eigen ${CMAKE_DL_LIBS})
+  # oneTBB is public: programs and tests built on core use it too (libplateau_core needs it anyway).
+  PUBLIC Imath::Imath nlohmann_json::nlohmann_json TBB::tbb
+  PRIVATE plateau_compile_options Threads::Threads NLopt::nlopt Eigen3::Eigen ${CMAKE_DL_LIBS})
 set_target_properties(plateau_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # Calls inside the library bind inside it (no interposition through the PLT).
 target_compile_options(plateau_core PRIVATE -fno-semantic-interposition)

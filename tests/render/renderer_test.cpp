@@ -290,168 +290,165 @@ TEST(RenderOutput, DefaultPrecisionStoresColourAndNormalsHalfThicknessDepthAndSp
     o.compression = "zip:12";
     EXPECT_THROW(write_render_outputs(r, o, {}), Error);
     EXPECT_FALSE(fs::exists(o.exr));
+}
 
-    // --- the shortcuts of docs/design.md §7: bit-identical where exact, a stated bound where not ---
+// --- the shortcuts of docs/design.md §7: bit-identical where exact, a stated bound where not ---
 
-    namespace {
+namespace {
 
-    // K flat films under the half sky, each with its own thickness pattern so that pixels differ.
-    struct FlatStack {
-        Planes planes;
-        std::unique_ptr<RayTracer> tracer;
-        HalfSky sky;
-        FilmScene scene;
-        explicit FlatStack(int films) {
-            for (int f = 0; f < films; ++f) planes.z.push_back(-0.05 * f);
-            tracer = std::make_unique<RayTracer>(&planes, nullptr);
-            scene = {tracer.get(), &sky, [](int f, const V3d& p) {
-                         return 180.0 + 47.0 * f + 120.0 * std::sin(7 * p.x + 3 * f + 5 * p.y);
-                     }};
-        }
-    };
-
-    CameraSettings oblique(double angle_deg, double fov_deg, int w, int h) {
-        CameraSettings c = looking_down_z(angle_deg, w, h);
-        c.fov_deg = fov_deg;
-        return c;
+// K flat films under the half sky, each with its own thickness pattern so that pixels differ.
+struct FlatStack {
+    Planes planes;
+    std::unique_ptr<RayTracer> tracer;
+    HalfSky sky;
+    FilmScene scene;
+    explicit FlatStack(int films) {
+        for (int f = 0; f < films; ++f) planes.z.push_back(-0.05 * f);
+        tracer = std::make_unique<RayTracer>(&planes, nullptr);
+        scene = {tracer.get(), &sky,
+                 [](int f, const V3d& p) { return 180.0 + 47.0 * f + 120.0 * std::sin(7 * p.x + 3 * f + 5 * p.y); }};
     }
+};
 
-    bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
-        return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+CameraSettings oblique(double angle_deg, double fov_deg, int w, int h) {
+    CameraSettings c = looking_down_z(angle_deg, w, h);
+    c.fov_deg = fov_deg;
+    return c;
+}
+
+bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+}  // namespace
+
+TEST(Shortcuts, SkippingMissesAgreesToFloatRoundingAndGivesStochasticSchemesTheirExpectedValue) {
+    // A miss sees the scheme's own integration of the light, in double; the traced ray forms the
+    // same sum from float weights and float light (relative rounding 2⁻²⁴ each), so the two agree
+    // to 2⁻²² of the value for deterministic schemes.
+    Planes planes;
+    planes.z = {0};
+    RayTracer tracer(&planes, nullptr);
+    auto room = make_room(RoomSettings::defaults());
+    FilmScene scene{&tracer, room.get(), [](int, const V3d& p) { return 300.0 + 100 * p.x; }};
+    CameraSettings cam;
+    cam.position = V3d(0, 3, 0.5);  // looking along the plane: half the rays miss it
+    cam.look_at = V3d(0, 0, 0.2);
+    cam.width = 32, cam.height = 20;
+    RenderSettings on, off;
+    off.shortcuts.skip_misses = false;
+    for (const char* spec : {"uniform41", "full", "rgb2", "wavenumber200", "lut", "fourier-table"}) {
+        auto s = spectral::make_scheme(spec, {});
+        const auto a = render_image(cam, scene, *s, on), b = render_image(cam, scene, *s, off);
+        for (size_t i = 0; i < a.xyz.size(); ++i)
+            EXPECT_NEAR(a.xyz[i], b.xyz[i], 0x1p-22 * std::abs(b.xyz[i]) + 1e-30) << spec << " " << i;
     }
+    // hero4 draws its nodes from full's table with the weights of full, so the expected value of a
+    // miss is full's integration: with the shortcut, misses are exactly full's misses.
+    auto full = spectral::make_scheme("full", {}), hero = spectral::make_scheme("hero4", {});
+    const auto f = render_image(cam, scene, *full, on), h = render_image(cam, scene, *hero, on);
+    size_t misses = 0;
+    for (size_t p = 0; p < f.xyz.size() / 3; ++p) {
+        const V3d d = PinholeCamera(cam).direction(double(p % 32) + 0.5, double(p / 32) + 0.5);
+        std::vector<SurfaceHit> hits;
+        tracer.all_hits(cam.position, d, 1e-9, std::numeric_limits<double>::infinity(), hits);
+        if (!hits.empty()) continue;
+        ++misses;
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(f.xyz[3 * p + c], h.xyz[3 * p + c]) << p;
+    }
+    EXPECT_GT(misses, 100u);
+}
 
-    }  // namespace
-
-    TEST(Shortcuts, SkippingMissesAgreesToFloatRoundingAndGivesStochasticSchemesTheirExpectedValue) {
-        // A miss sees the scheme's own integration of the light, in double; the traced ray forms the
-        // same sum from float weights and float light (relative rounding 2⁻²⁴ each), so the two agree
-        // to 2⁻²² of the value for deterministic schemes.
-        Planes planes;
-        planes.z = {0};
-        RayTracer tracer(&planes, nullptr);
-        auto room = make_room(RoomSettings::defaults());
-        FilmScene scene{&tracer, room.get(), [](int, const V3d& p) { return 300.0 + 100 * p.x; }};
-        CameraSettings cam;
-        cam.position = V3d(0, 3, 0.5);  // looking along the plane: half the rays miss it
-        cam.look_at = V3d(0, 0, 0.2);
-        cam.width = 32, cam.height = 20;
-        RenderSettings on, off;
-        off.shortcuts.skip_misses = false;
-        for (const char* spec : {"uniform41", "full", "rgb2", "wavenumber200", "lut", "fourier-table"}) {
+TEST(Shortcuts, EarlyTerminationTriggersAndDropsAtMostTheCutoffTimesTheLight) {
+    // Sixteen films seen at 80°: each reflects a large part of the light, so the throughput of
+    // most rays falls below the cutoff 1e-4 inside the stack. What termination drops is what the
+    // films behind would still have returned: per node τ ⊙ (Σ_j Π_{i<j} T_i R_j E_j + Π_i T_i E_b),
+    // and since R + T = 1 for every film (no absorption), that is at most τ · max E < cutoff · max E.
+    // Here the sky is D65 of luminance 1 (E/S = 1 at every node), so |ΔXYZ| ≤ cutoff · white.
+    FlatStack stack(16);
+    const CameraSettings cam = oblique(80, 4, 24, 16);
+    const double cutoff = RenderSettings{}.throughput_cutoff;
+    ASSERT_EQ(cutoff, 1e-4);
+    const colour::XYZ white = colour::Colorimeter(colour::Observer::CIE1931_2deg, colour::Illuminant::D65()).white();
+    for (const char* spec : {"full", "uniform16", "rgb2", "wavenumber200", "lut"})
+        for (bool tracked : {false, true}) {
             auto s = spectral::make_scheme(spec, {});
-            const auto a = render_image(cam, scene, *s, on), b = render_image(cam, scene, *s, off);
-            for (size_t i = 0; i < a.xyz.size(); ++i)
-                EXPECT_NEAR(a.xyz[i], b.xyz[i], 0x1p-22 * std::abs(b.xyz[i]) + 1e-30) << spec << " " << i;
+            RenderSettings on, off;
+            on.polarisation_tracked = off.polarisation_tracked = tracked;
+            off.shortcuts.early_termination = false;
+            const auto a = render_image(cam, stack.scene, *s, on), b = render_image(cam, stack.scene, *s, off);
+            EXPECT_GT(a.timings.terminated_early, a.timings.rays / 8) << spec << " tracked " << tracked;
+            EXPECT_EQ(b.timings.terminated_early, 0);
+            double worst = 0;
+            for (size_t p = 0; p < a.xyz.size() / 3; ++p)
+                for (int c = 0; c < 3; ++c) {
+                    const double err = double(b.xyz[3 * p + c]) - double(a.xyz[3 * p + c]);
+                    // Dropped light is never negative (up to the float rounding of the sums).
+                    EXPECT_GE(err, -1e-6 * std::abs(b.xyz[3 * p + c])) << spec;
+                    EXPECT_LE(err, cutoff * white[c] * (1 + 1e-6)) << spec << " tracked " << tracked << " pixel " << p;
+                    worst = std::max(worst, err / white[c]);
+                }
+            EXPECT_GT(worst, 0.0) << spec << ": termination triggered but dropped nothing";
         }
-        // hero4 draws its nodes from full's table with the weights of full, so the expected value of a
-        // miss is full's integration: with the shortcut, misses are exactly full's misses.
-        auto full = spectral::make_scheme("full", {}), hero = spectral::make_scheme("hero4", {});
-        const auto f = render_image(cam, scene, *full, on), h = render_image(cam, scene, *hero, on);
-        size_t misses = 0;
-        for (size_t p = 0; p < f.xyz.size() / 3; ++p) {
-            const V3d d = PinholeCamera(cam).direction(double(p % 32) + 0.5, double(p / 32) + 0.5);
-            std::vector<SurfaceHit> hits;
-            tracer.all_hits(cam.position, d, 1e-9, std::numeric_limits<double>::infinity(), hits);
-            if (!hits.empty()) continue;
-            ++misses;
-            for (int c = 0; c < 3; ++c) EXPECT_EQ(f.xyz[3 * p + c], h.xyz[3 * p + c]) << p;
-        }
-        EXPECT_GT(misses, 100u);
-    }
+}
 
-    TEST(Shortcuts, EarlyTerminationTriggersAndDropsAtMostTheCutoffTimesTheLight) {
-        // Sixteen films seen at 80°: each reflects a large part of the light, so the throughput of
-        // most rays falls below the cutoff 1e-4 inside the stack. What termination drops is what the
-        // films behind would still have returned: per node τ ⊙ (Σ_j Π_{i<j} T_i R_j E_j + Π_i T_i E_b),
-        // and since R + T = 1 for every film (no absorption), that is at most τ · max E < cutoff · max E.
-        // Here the sky is D65 of luminance 1 (E/S = 1 at every node), so |ΔXYZ| ≤ cutoff · white.
-        FlatStack stack(16);
-        const CameraSettings cam = oblique(80, 4, 24, 16);
-        const double cutoff = RenderSettings{}.throughput_cutoff;
-        ASSERT_EQ(cutoff, 1e-4);
-        const colour::XYZ white =
-            colour::Colorimeter(colour::Observer::CIE1931_2deg, colour::Illuminant::D65()).white();
-        for (const char* spec : {"full", "uniform16", "rgb2", "wavenumber200", "lut"})
+TEST(Shortcuts, SinglePolarisationIsBitIdentical) {
+    // Averaged, the kernel's s/p mean 0.5 (Rs + Rp) is the mean the accumulator would form.
+    FlatStack stack(4);
+    for (double angle : {0.0, 35.0, 70.0})
+        for (const char* spec : {"full", "uniform16", "wavenumber200", "rgb2", "hero4", "lut"})
             for (bool tracked : {false, true}) {
                 auto s = spectral::make_scheme(spec, {});
                 RenderSettings on, off;
                 on.polarisation_tracked = off.polarisation_tracked = tracked;
-                off.shortcuts.early_termination = false;
-                const auto a = render_image(cam, stack.scene, *s, on), b = render_image(cam, stack.scene, *s, off);
-                EXPECT_GT(a.timings.terminated_early, a.timings.rays / 8) << spec << " tracked " << tracked;
-                EXPECT_EQ(b.timings.terminated_early, 0);
-                double worst = 0;
-                for (size_t p = 0; p < a.xyz.size() / 3; ++p)
-                    for (int c = 0; c < 3; ++c) {
-                        const double err = double(b.xyz[3 * p + c]) - double(a.xyz[3 * p + c]);
-                        // Dropped light is never negative (up to the float rounding of the sums).
-                        EXPECT_GE(err, -1e-6 * std::abs(b.xyz[3 * p + c])) << spec;
-                        EXPECT_LE(err, cutoff * white[c] * (1 + 1e-6))
-                            << spec << " tracked " << tracked << " pixel " << p;
-                        worst = std::max(worst, err / white[c]);
-                    }
-                EXPECT_GT(worst, 0.0) << spec << ": termination triggered but dropped nothing";
+                off.shortcuts.single_polarisation = false;
+                const auto cam = oblique(angle, 6, 12, 8);
+                EXPECT_TRUE(
+                    same_bits(render_image(cam, stack.scene, *s, on).xyz, render_image(cam, stack.scene, *s, off).xyz))
+                    << spec << " at " << angle << " tracked " << tracked;
             }
-    }
+}
 
-    TEST(Shortcuts, SinglePolarisationIsBitIdentical) {
-        // Averaged, the kernel's s/p mean 0.5 (Rs + Rp) is the mean the accumulator would form.
-        FlatStack stack(4);
-        for (double angle : {0.0, 35.0, 70.0})
-            for (const char* spec : {"full", "uniform16", "wavenumber200", "rgb2", "hero4", "lut"})
-                for (bool tracked : {false, true}) {
-                    auto s = spectral::make_scheme(spec, {});
-                    RenderSettings on, off;
-                    on.polarisation_tracked = off.polarisation_tracked = tracked;
-                    off.shortcuts.single_polarisation = false;
-                    const auto cam = oblique(angle, 6, 12, 8);
-                    EXPECT_TRUE(same_bits(render_image(cam, stack.scene, *s, on).xyz,
-                                          render_image(cam, stack.scene, *s, off).xyz))
-                        << spec << " at " << angle << " tracked " << tracked;
-                }
-    }
-
-    TEST(Shortcuts, RecurrenceAgreesWithTheDirectPhaseToFloatRounding) {
-        // Both paths evaluate sin²(φ/2) at the same phases: the recurrence in double (within 1e-13),
-        // the direct float path from a float phase fraction and a float polynomial (within a few
-        // 2⁻²⁴). A film's R moves by dR/d(sin²) ≤ B/A times that, and B/A ≤ 1 up to 60° for n = 1.33,
-        // so a pixel's XYZ agree to 1e-6 of the white.
-        FlatStack stack(3);
-        const colour::XYZ white =
-            colour::Colorimeter(colour::Observer::CIE1931_2deg, colour::Illuminant::D65()).white();
-        for (double angle : {0.0, 30.0, 60.0})
-            for (const char* spec : {"wavenumber200", "wavenumber401"}) {
-                auto s = spectral::make_scheme(spec, {});
-                ASSERT_TRUE(spectral::as_spectral_path(*s)->nodes().even_wavenumber);
-                RenderSettings on, off;
-                off.shortcuts.recurrence = false;
-                const auto cam = oblique(angle, 6, 16, 12);
-                const auto a = render_image(cam, stack.scene, *s, on), b = render_image(cam, stack.scene, *s, off);
-                for (size_t p = 0; p < a.xyz.size() / 3; ++p)
-                    for (int c = 0; c < 3; ++c)
-                        EXPECT_NEAR(a.xyz[3 * p + c], b.xyz[3 * p + c], 1e-6 * white[c]) << spec << " at " << angle;
-            }
-    }
-
-    TEST(Shortcuts, SkippingUnusedAovsChangesNoColourAndNoRequestedAov) {
-        FlatStack stack(2);
-        auto s = spectral::make_scheme("uniform16", {});
-        RenderSettings on, off;
-        on.aovs = off.aovs = {"depth"};
-        off.shortcuts.skip_unused_aovs = false;
-        const auto cam = oblique(20, 30, 16, 12);
-        const auto a = render_image(cam, stack.scene, *s, on), b = render_image(cam, stack.scene, *s, off);
-        EXPECT_TRUE(same_bits(a.xyz, b.xyz));
-        ASSERT_EQ(a.aovs.size(), 1u);
-        EXPECT_EQ(a.aovs[0].first, "depth");
-        // Without the shortcut every AOV is computed and written, the requested one unchanged.
-        std::vector<std::string> names;
-        for (const auto& [name, plane] : b.aovs) {
-            names.push_back(name);
-            if (name == "depth") {
-                EXPECT_TRUE(same_bits(plane, a.aovs[0].second));
-            }
+TEST(Shortcuts, RecurrenceAgreesWithTheDirectPhaseToFloatRounding) {
+    // Both paths evaluate sin²(φ/2) at the same phases: the recurrence in double (within 1e-13),
+    // the direct float path from a float phase fraction and a float polynomial (within a few
+    // 2⁻²⁴). A film's R moves by dR/d(sin²) ≤ B/A times that, and B/A ≤ 1 up to 60° for n = 1.33,
+    // so a pixel's XYZ agree to 1e-6 of the white.
+    FlatStack stack(3);
+    const colour::XYZ white = colour::Colorimeter(colour::Observer::CIE1931_2deg, colour::Illuminant::D65()).white();
+    for (double angle : {0.0, 30.0, 60.0})
+        for (const char* spec : {"wavenumber200", "wavenumber401"}) {
+            auto s = spectral::make_scheme(spec, {});
+            ASSERT_TRUE(spectral::as_spectral_path(*s)->nodes().even_wavenumber);
+            RenderSettings on, off;
+            off.shortcuts.recurrence = false;
+            const auto cam = oblique(angle, 6, 16, 12);
+            const auto a = render_image(cam, stack.scene, *s, on), b = render_image(cam, stack.scene, *s, off);
+            for (size_t p = 0; p < a.xyz.size() / 3; ++p)
+                for (int c = 0; c < 3; ++c)
+                    EXPECT_NEAR(a.xyz[3 * p + c], b.xyz[3 * p + c], 1e-6 * white[c]) << spec << " at " << angle;
         }
-        EXPECT_EQ(names, (std::vector<std::string>{"thickness_nm", "hits", "depth", "film_id", "normal.X", "normal.Y",
-                                                   "normal.Z"}));
+}
+
+TEST(Shortcuts, SkippingUnusedAovsChangesNoColourAndNoRequestedAov) {
+    FlatStack stack(2);
+    auto s = spectral::make_scheme("uniform16", {});
+    RenderSettings on, off;
+    on.aovs = off.aovs = {"depth"};
+    off.shortcuts.skip_unused_aovs = false;
+    const auto cam = oblique(20, 30, 16, 12);
+    const auto a = render_image(cam, stack.scene, *s, on), b = render_image(cam, stack.scene, *s, off);
+    EXPECT_TRUE(same_bits(a.xyz, b.xyz));
+    ASSERT_EQ(a.aovs.size(), 1u);
+    EXPECT_EQ(a.aovs[0].first, "depth");
+    // Without the shortcut every AOV is computed and written, the requested one unchanged.
+    std::vector<std::string> names;
+    for (const auto& [name, plane] : b.aovs) {
+        names.push_back(name);
+        if (name == "depth") {
+            EXPECT_TRUE(same_bits(plane, a.aovs[0].second));
+        }
     }
+    EXPECT_EQ(names, (std::vector<std::string>{"thickness_nm", "hits", "depth", "film_id", "normal.X", "normal.Y",
+                                               "normal.Z"}));
+}
