@@ -81,3 +81,16 @@ plateau_cluster_cli_error(cli.cluster_error_rotate4d "--rotate4d: '1,2,3': expec
 plateau_cluster_cli_error(cli.thickness_error_unknown_key "--thickness-field: unknown key 'bse_nm'"
   thickness --cluster bubble --exr ${_out}/never.exr --thickness-field bse_nm=400)
 plateau_cluster_cli_error(cli.cluster_error_no_output "nothing to write" cluster export 5cell)
+
+# Drainage: one map per time (NAME.t<T>s.exr), and --time-s only for the drainage model.
+plateau_cli_test(thickness_drain_times EXIT 0
+  STDOUT "drainage on bubble: immobile interfaces.*t = 0 s, 0 steps.*wrote m.t0s.exr.*t = 600 s, [0-9]+ steps.*wrote m.t600s.exr"
+  EXISTS m.t0s.exr m.t600s.exr NOT_EXISTS m.exr
+  ARGS thickness --cluster bubble --exr m.exr --size 32x24 --time-s 0,600
+       --thickness-field model=drainage,initial_nm=2000,mesh_resolution=12)
+plateau_cli_test(thickness_drain_noise_time EXIT 2 STDERR "--time-s: the noise field does not evolve" NOT_EXISTS m.exr
+  ARGS thickness --cluster bubble --exr m.exr --time-s 60)
+plateau_cli_test(thickness_drain_twice EXIT 2 STDERR "--time-s: '60' given twice" NOT_EXISTS m.t60s.exr
+  ARGS thickness --cluster bubble --exr m.exr --time-s 60,60 --thickness-field model=drainage)
+plateau_cli_test(thickness_drain_bad_floor EXIT 2 STDERR "--thickness-field: floor_nm" NOT_EXISTS m.exr
+  ARGS thickness --cluster bubble --exr m.exr --thickness-field model=drainage,floor_nm=-3)

@@ -1,7 +1,7 @@
 # plateau render / study images: presets, scene files, and every kind of bad scene.
 set(_scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 
-foreach(preset 120cell hypercube 5cell double-bubble evolver)
+foreach(preset 120cell hypercube 5cell double-bubble evolver draining-bubble draining-double-bubble)
   plateau_cli_test(render_preset_${preset} EXIT 0 STDOUT "rendered ${preset}.*wrote EXR.*wrote PNG"
     EXISTS ${preset}.exr ${preset}.png
     ARGS render --preset ${preset} --size 64x36 --quiet)
@@ -10,7 +10,7 @@ plateau_cli_test(render_scene_file EXIT 0 STDOUT "wrote OCIO config" EXISTS out/
   ARGS render ${_scenes}/tiny.json --out out)
 plateau_cli_test(render_set_override EXIT 0 STDOUT "scheme rgb2 \\(6 nodes\\)" EXISTS tiny.png
   ARGS render ${_scenes}/tiny.json --set render.scheme=rgb2 --set camera.width=32)
-plateau_cli_test(render_list_presets EXIT 0 STDOUT "120cell\n5cell\ndouble-bubble\nevolver\nhypercube" ARGS render --list-presets)
+plateau_cli_test(render_list_presets EXIT 0 STDOUT "120cell\n5cell\ndouble-bubble\ndraining-bubble\ndraining-double-bubble\nevolver\nhypercube" ARGS render --list-presets)
 
 foreach(bad
     "bad_json|bad_json.json:2:28: invalid JSON"
@@ -46,7 +46,35 @@ plateau_cli_test(study_images_bad_scheme EXIT 2 STDERR "render.scheme: 'nope'" N
 # Sequences: names, resume (finished frames are skipped), bad options.
 plateau_cli_test(render_frames EXIT 0 STDOUT "sequence hypercube: 3 frames \\(3 to render" EXISTS hypercube.0001.png hypercube.0003.png
   NOT_EXISTS hypercube.0004.png ARGS render --preset hypercube --size 40x24 --quiet --frames 3 --rotate4d-per-frame xw:1 --set output.exr=)
-plateau_cli_test(render_frames_need_frames EXIT 2 STDERR "--rotate4d-per-frame and --drift need --frames N"
+plateau_cli_test(render_frames_need_frames EXIT 2 STDERR "--rotate4d-per-frame, --drift and --drain-seconds need --frames N"
   ARGS render --preset hypercube --rotate4d-per-frame xw:1)
 plateau_cli_test(render_frames_bad_plane EXIT 2 STDERR "--rotate4d-per-frame: 'xq': unknown plane"
   ARGS render --preset hypercube --frames 2 --rotate4d-per-frame xq:1)
+
+# Draining films (film.thickness.model = drainage): a sequence over drainage time, each frame at
+# its own time; the options it needs and forbids; a time step the step rule forbids.
+plateau_cli_test(render_drain_frames EXIT 0
+  STDOUT "drainage from t = 60 s to 660 s.*frame +2/3: t = 360 s.*frame +3/3: t = 660 s"
+  EXISTS draining-bubble.0001.png draining-bubble.0003.png NOT_EXISTS draining-bubble.0004.png
+  ARGS render --preset draining-bubble --size 40x30 --quiet --frames 3 --drain-seconds 600 --set output.exr=
+       --set film.thickness.mesh_resolution=12)
+plateau_cli_test(render_drain_single EXIT 0 STDOUT "drainage: t = 300 s, [0-9]+ steps, thickness .* nm, liquid"
+  EXISTS d.png ARGS render --preset draining-bubble --size 40x30 --quiet --set film.thickness.time_s=300
+       --set film.thickness.mesh_resolution=12 --set output.exr= --set output.png=d.png)
+plateau_cli_test(render_drain_needs_frames EXIT 2 STDERR "--drain-seconds need --frames N"
+  ARGS render --preset draining-bubble --drain-seconds 60)
+plateau_cli_test(render_drain_needs_drainage EXIT 2 STDERR "--drain-seconds: the scene's thickness model is noise"
+  NOT_EXISTS hypercube.0001.png ARGS render --preset hypercube --frames 2 --drain-seconds 60)
+plateau_cli_test(render_drain_negative EXIT 2 STDERR "--drain-seconds: '-5': must be in \\[0, 1e10\\] seconds"
+  ARGS render --preset draining-bubble --frames 2 --drain-seconds -5)
+plateau_cli_test(render_drain_no_drift EXIT 2 STDERR "--drift moves the noise pattern"
+  ARGS render --preset draining-bubble --frames 2 --drift 0.01)
+plateau_cli_test(render_drain_bad_model EXIT 2 STDERR "film.thickness: model=drain: expected noise or drainage"
+  NOT_EXISTS hypercube.png ARGS render --preset hypercube --set film.thickness.model=drain)
+plateau_cli_test(render_drain_forbidden_step EXIT 2
+  STDERR "film.thickness: step_s=100: a step of 60 s exceeds the step rule's limit of [0-9.e-]+ s on film 0 at t = 0 s"
+  NOT_EXISTS draining-bubble.png draining-bubble.exr
+  ARGS render --preset draining-bubble --size 40x30 --quiet --set film.thickness.step_s=100
+       --set film.thickness.mesh_resolution=12)
+plateau_cli_test(render_drain_negative_time EXIT 2 STDERR "time_s"
+  NOT_EXISTS draining-bubble.png ARGS render --preset draining-bubble --size 40x30 --set film.thickness.time_s=-1)

@@ -102,3 +102,13 @@ add_test(NAME cli.view_no_display COMMAND ${CMAKE_COMMAND}
   -DEXPECT_EXIT=2 "-DSTDERR_REGEX=no display: DISPLAY is unset.*--screenshot"
   -DWORKDIR=${PLATEAU_CLI_WORK}/view_no_display -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 set_tests_properties(cli.view_no_display PROPERTIES LABELS "cli;view")
+
+# Draining films at a chosen time: the thickness map and the colours of the drained bubble.
+plateau_cli_test(view_screenshot_drainage EXIT 0 STDOUT "view draining-bubble: 1 bubble, 1 films.*wrote v.png \\(800x480"
+  EXISTS v.png ARGS view --preset draining-bubble --time-s 600 --screenshot v.png --size 800x480 --resolution 16 --quiet)
+plateau_view_producer(view_screenshot_drainage)
+plateau_view_check(view_check_drainage view_screenshot_drainage screenshot v.png 800x480)
+plateau_cli_test(view_time_needs_drainage EXIT 2 STDERR "--time-s: the noise field does not evolve" NOT_EXISTS v.png
+  ARGS view 5cell --time-s 60 --screenshot v.png)
+plateau_cli_test(view_time_negative EXIT 2 STDERR "--time-s: '-3': must be in" NOT_EXISTS v.png
+  ARGS view --preset draining-bubble --time-s -3 --screenshot v.png)
