@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "figure_scene.h"
 #include "render/image_study.h"
@@ -265,6 +266,14 @@ void ViewPipeline::set_mesh(const render::ThicknessMesh& tm) {
         hi = std::max(hi, d);
     }
     if (n == 0) lo = 0, hi = 1;
+    // The colour scale ends at the 95th percentile (nearest rank), so that a few very thick
+    // vertices (the liquid collecting at the bottom of a draining bubble) do not flatten the map.
+    if (n > 0) {
+        std::vector<double> sorted(tm.thickness_nm.begin(), tm.thickness_nm.begin() + n);
+        const auto k = static_cast<size_t>(std::ceil(0.95 * static_cast<double>(n))) - 1;
+        std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(k), sorted.end());
+        hi = std::max(sorted[k], lo + 1);
+    }
     const NiceRange r = nice_range(lo, hi);
     lut_thickness->SetTableRange(r.lo, r.hi);
     bar_thickness->SetNumberOfLabels(r.labels);

@@ -264,7 +264,9 @@ void register_render(CLI::App& root, Action& chosen) {
     auto* sub = root.add_subcommand("render", "render a soap-bubble cluster (scene file or preset) to EXR and PNG");
     auto o = std::make_shared<RenderOptions>();
     sub->add_option("scene", o->scene, "scene file (JSON; schema in the README)");
-    sub->add_option("--preset", o->preset, "a built-in scene: 120cell, hypercube, 5cell, double-bubble, evolver");
+    sub->add_option("--preset", o->preset,
+                    "a built-in scene: 120cell, hypercube, 5cell, double-bubble, evolver, draining-bubble, "
+                    "draining-double-bubble");
     sub->add_option("--set", o->sets, "override a scene value, key.path=value (repeatable), e.g. render.scheme=rgb2");
     sub->add_option("--scheme", o->scheme, "shorthand for --set render.scheme=SCHEME");
     sub->add_option("--size", o->size, "shorthand for camera.width/height, WIDTHxHEIGHT");

@@ -115,10 +115,11 @@ viz::ViewerCamera camera_from(const std::string& text, const geometry::Box3& box
 int run_view(const ViewOptions& o, const CLI::App* sub) {
     // --- validate everything before building anything
     if (o.cluster.empty() == o.preset.empty())
-        throw Error(o.cluster.empty()
-                        ? std::string("give a cluster (") + geometry::cluster_names_help() + ") or --preset NAME (" +
-                              "120cell, hypercube, 5cell, double-bubble, evolver)"
-                        : "give either a cluster or --preset, not both");
+        throw Error(
+            o.cluster.empty()
+                ? std::string("give a cluster (") + geometry::cluster_names_help() + ") or --preset NAME (" +
+                      "120cell, hypercube, 5cell, double-bubble, evolver, draining-bubble, draining-double-bubble)"
+                : "give either a cluster or --preset, not both");
     const auto [width, height] = parse_size(o.size, "--size", {320, 240}, {8192, 8192});
     const int given_resolution =
         o.resolution == "auto" ? 0 : static_cast<int>(parse_int(o.resolution, "--resolution", 1, 64));
@@ -347,7 +348,7 @@ void register_view(CLI::App& root, Action& chosen) {
     sub->add_option("cluster", o->cluster, std::string("the cluster: ") + geometry::cluster_names_help());
     sub->add_option("--preset", o->preset,
                     "a built-in scene instead (cluster, thickness field, camera, film index): "
-                    "120cell, hypercube, 5cell, double-bubble, evolver");
+                    "120cell, hypercube, 5cell, double-bubble, evolver, draining-bubble, draining-double-bubble");
     sub->add_option("--bodies", o->bodies, "bodies CSV of an OFF file (default: NAME.bodies.csv beside it)");
     sub->add_option("--scheme", o->scheme, "the scheme shown in views 3 and 4 (see 'plateau schemes')")
         ->capture_default_str();
