@@ -15,6 +15,7 @@ set(PLATEAU_NOTEBOOKS
   04_clusters
   05_rendering
   06_beyond_the_paper
+  07_drainage
   )
 find_program(PLATEAU_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(_regen "")
