@@ -30,13 +30,17 @@ struct DrainageState;
 namespace plateau::render {
 
 struct ClusterSettings {
-    std::string spec = "120cell";  ///< a cluster name (5cell, 8cell, 120cell, ...) or a mesh file
-    std::string bodies;            ///< the bodies CSV of a mesh file ("" = beside it)
+    std::string spec =
+        "120cell";       ///< a cluster name (5cell, 8cell, 120cell, ...) or a file (.fe, .dmp, .off, .ply, .obj)
+    std::string bodies;  ///< the bodies CSV of a mesh file ("" = beside it)
     double scale = 1;
     Imath::V3d position{0, 0, 0};
     int pole = -1;
     std::array<double, 6> rotate4d_deg{};          ///< xy, xz, xw, yz, yw, zw
     std::array<double, 4> quaternion{1, 0, 0, 0};  ///< left multiplication after rotate4d
+    char up = 'y';                                 ///< files: the file's axis that points up ('x', 'y', 'z')
+    std::string evolve;             ///< a Surface Evolver datafile: commands Evolver runs first ("" = none)
+    double evolve_timeout_s = 600;  ///< seconds before that Evolver run fails
 };
 
 struct SceneSettings {
@@ -116,7 +120,21 @@ struct AnimationFrame {
 BuiltScene build_scene(const SceneSettings& s, const AnimationFrame& frame);
 
 /// The scheme of a scene (its render settings' scheme, illuminant, observer, ior, threshold).
+/// `auto:TOL` needs the built scene (the overload below); here it is an error.
 std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const std::string& scheme_spec);
+/// The same for a built scene, resolving `auto:TOL` to the cheapest scheme that keeps ΔE00 ≤ TOL
+/// over the scene's own range of thickness and incidence (render/auto_scheme.h); `explanation`,
+/// when given, receives what was chosen and why (empty for other specs).
+std::unique_ptr<spectral::Scheme> make_scene_scheme(const SceneSettings& s, const BuiltScene& built,
+                                                    const std::string& scheme_spec, std::string* explanation = nullptr);
+/// Checks a scene's scheme spec without building anything (auto:TOL: its tolerance).
+void validate_scene_scheme(const SceneSettings& s, const std::string& scheme_spec);
+
+/// A hash (16 hex digits, FNV-1a 64) of everything that decides a render's pixels: the effective
+/// scene (after overrides) without output names, threads and progress, plus `extra` (the
+/// animation options). Stored as plateau:settings_hash; a sequence re-renders frames whose hash
+/// differs.
+std::string settings_hash(const SceneSettings& s, const std::string& extra);
 
 /// Header metadata of a render: scheme, nodes, polarisation, seed, timings, version, scene.
 std::vector<io::ImageAttribute> render_metadata(const SceneSettings& s, const RenderResult& r);
