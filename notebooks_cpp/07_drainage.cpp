@@ -92,7 +92,8 @@ int main(int argc, char** argv) {
     flat.drainage.floor_nm = 5;
     const double H = 10;
     const auto film_mesh = vertical_film(2, H, 6, 100, 0.25);
-    const double K = flat.drainage.density_kg_m3 * flat.drainage.gravity_m_s2 / (12 * flat.drainage.viscosity_mPa_s * 1e-3);
+    const double K =
+        flat.drainage.density_kg_m3 * flat.drainage.gravity_m_s2 / (12 * flat.drainage.viscosity_mPa_s * 1e-3);
     nb.printf("K = rho g / (12 mu) = %.4g 1/(m s); %zu vertices\n", K, film_mesh.vertex_count());
     viz::XYPanel fp;
     fp.title = "A vertical film with rigid interfaces: the solver (points) and sqrt(z / (3 K t)) (lines)";
@@ -112,7 +113,9 @@ int main(int argc, char** argv) {
                     pts.x.push_back(z);
                     pts.y.push_back(s->thickness_nm[v]);
                 }
-                if (z >= 0.2 * H) worst = std::max(worst, std::abs(s->thickness_nm[v] / (std::sqrt(z * 1e-3 / (3 * K * t)) * 1e9) - 1));
+                if (z >= 0.2 * H)
+                    worst =
+                        std::max(worst, std::abs(s->thickness_nm[v] / (std::sqrt(z * 1e-3 / (3 * K * t)) * 1e9) - 1));
             }
             for (int i = 1; i <= 200; ++i) {
                 const double z = H * i / 200;
@@ -271,8 +274,8 @@ int main(int argc, char** argv) {
             nb.printf("  t = %5.0f s: top %.2f nm, ODE %.2f nm (relative %.2e); liquid %.12g of %.12g mm3\n", at, got,
                       want, got / want - 1, s->volume_m3 * 1e9, field->initial_volume_m3() * 1e9);
             nb.expect_between("top thickness / ODE - 1", std::abs(got / want - 1), 0, 0.01);
-            nb.expect_between("liquid kept (relative change)",
-                              std::abs(s->volume_m3 / field->initial_volume_m3() - 1), 0, 1e-9);
+            nb.expect_between("liquid kept (relative change)", std::abs(s->volume_m3 / field->initial_volume_m3() - 1),
+                              0, 1e-9);
         }
     }
 
@@ -393,9 +396,9 @@ int main(int argc, char** argv) {
     strips.title = "The front meridian's colour, top (left) to bottom (right)";
     strips.x_label = "arc from the top (fraction of the meridian)";
     for (size_t k = 0; k < times.size(); ++k)
-        strips.strips.push_back({"t = " + std::to_string(int(times[k])) + " s",
-                                 std::vector<viz::Rgb8>(colours.begin() + long(k * samples),
-                                                        colours.begin() + long((k + 1) * samples))});
+        strips.strips.push_back(
+            {"t = " + std::to_string(int(times[k])) + " s",
+             std::vector<viz::Rgb8>(colours.begin() + long(k * samples), colours.begin() + long((k + 1) * samples))});
     char note[160];
     std::snprintf(note, sizeof note, "full (1 nm), water n = 1.33, 0 deg, D65; exposure %+.2f stops", exposure);
     strips.note = note;
