@@ -2,9 +2,10 @@
 // thickness × angle grid, optionally through a stack of K films in series, with ΔE00 summaries
 // per thickness band and angle, thresholds, and the measured time per evaluation.
 //
-// Composition through a stack (what a ray through a cluster does, docs/design.md §6, with the
-// environment a perfect white under the illuminant in every direction): walking the films front
-// to back, L += τ ⊙ R_f and τ ⊙= T_f; the reflected colour is L and the transmitted colour τ.
+// Composition through a stack is the renderer's (docs/design.md §3, §6), done by the scheme's
+// film-stack accumulator (spectral/film_stack.h) lit by the scheme's white in every direction:
+// walking the films front to back, L += τ ⊙ R_f and τ ⊙= T_f; the reflected colour is L and the
+// transmitted colour τ.
 //   * spectral-path schemes compose per node (τ, L per wavelength node; a stochastic scheme
 //     draws its nodes once per evaluation and carries them through every film);
 //   * per-film schemes compose in RGB (white-balanced linear sRGB factors of each film);
@@ -21,13 +22,11 @@
 #include <vector>
 
 #include "colour/colorimetry.h"
+#include "common/statistics.h"
+#include "spectral/film_stack.h"
 #include "spectral/scheme.h"
 
 namespace plateau::spectral {
-
-enum class Polarisation { Averaged, Tracked };
-Polarisation parse_polarisation(std::string_view text, std::string_view what = "--polarisation");
-std::string to_string(Polarisation p);
 
 struct StudyPoint {
     double thickness_nm = 0, angle_deg = 0;
@@ -54,14 +53,6 @@ struct StudyConfig {
     bool measure_time = true;
 };
 
-/// ΔE00 statistics of a set of points.
-struct DeltaEStats {
-    size_t count = 0;
-    double mean = 0, p95 = 0, max = 0;
-    double max_at_nm = 0;  ///< thickness of the maximum
-};
-DeltaEStats delta_e_stats(const std::vector<double>& values, const std::vector<double>& thickness_nm);
-
 /// The thickness bands of the summaries: 0–300, 300–1000, 1000–2000, 2000–5000 nm (and
 /// ">5000" when the grid goes beyond).
 struct Band {
@@ -76,6 +67,8 @@ struct Thresholds {
     std::map<double, double> first_above_nm, last_above_nm;
 };
 
+/// ΔE00 summaries (common/statistics.h: nearest-rank percentiles; max_at is the thickness of the
+/// maximum, nm).
 struct SchemeSummary {
     DeltaEStats all;
     std::map<std::string, DeltaEStats> bands;  ///< by band name
