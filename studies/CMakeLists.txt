@@ -10,11 +10,14 @@ add_library(plateau_cli STATIC
   cli/mpi_session.cpp
   images/images_command.cpp
   schemes/schemes_command.cpp
+  design/design_command.cpp
   sampling/study_command.cpp
   sampling/sampling_command.cpp
   stress/stress_command.cpp
   cluster/cluster_options.cpp
   cluster/cluster_command.cpp
+  cluster/cluster_info.cpp
+  cluster/evolve_command.cpp
   thickness/thickness_command.cpp
   view/view_command.cpp
 )
@@ -25,7 +28,10 @@ find_package(MPI COMPONENTS C QUIET)
 option(PLATEAU_WITH_MPI "Build plateau with MPI support (mpirun -np K plateau ...)" ${MPI_C_FOUND})
 if(PLATEAU_WITH_MPI)
   find_package(MPI COMPONENTS C REQUIRED)
-  target_link_libraries(plateau_cli PUBLIC MPI::MPI_C)
+  # The "mpi" module: loaded only when an MPI launcher started the process (cli/mpi_session.h).
+  plateau_add_module(mpi cli/mpi_module.cpp)
+  target_include_directories(plateau_module_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(plateau_module_mpi PRIVATE MPI::MPI_C)
   target_compile_definitions(plateau_cli PUBLIC PLATEAU_HAVE_MPI=1)
   find_program(PLATEAU_MPIEXEC NAMES mpirun mpiexec)
 endif()

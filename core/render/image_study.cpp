@@ -140,8 +140,10 @@ ImageStudy run_image_study(const SceneSettings& s, const BuiltScene& b, const st
     study_shortcuts(s, b, *full, repeats, ref, shortcuts, st.exposure_stops, render, st.shortcuts);
     for (const auto& spec : schemes) {
         RenderResult r;
-        const auto scheme = make_scene_scheme(s, spec);
+        std::string why;
+        const auto scheme = make_scene_scheme(s, b, spec, &why);  // auto:TOL chooses from the built scene
         ImageStudyEntry e = timed(s, b, *scheme, repeats, s.render.shortcuts, r, render);
+        if (!why.empty()) e.scheme = spec + "=" + scheme->name();
         e.dE00_map = delta_e_map(ref, r, st.exposure_stops);
         e.dE00 = delta_e_stats(e.dE00_map);
         study_shortcuts(s, b, *scheme, repeats, r, shortcuts, st.exposure_stops, render, st.shortcuts);

@@ -1,6 +1,7 @@
 // plateau — the command-line front end of Plateau. Every subcommand is registered from its
 // own folder under studies/ (see cli/command.h).
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <new>
@@ -9,11 +10,26 @@
 #include "cli/commands.h"
 #include "cli/mpi_session.h"
 #include "common/error.h"
+#include "common/module.h"
 #include "common/version.h"
 #include "io/atomic_file.h"
 
+namespace {
+// PLATEAU_REPORT_LIBRARIES=FILE: at exit, FILE lists every shared object the process mapped, one
+// a line — what the tests check to show that a command loads only the libraries it uses.
+void report_libraries() {
+    const char* path = std::getenv("PLATEAU_REPORT_LIBRARIES");
+    if (!path || !*path) return;
+    if (std::FILE* f = std::fopen(path, "w")) {
+        for (const auto& name : plateau::modules::loaded_objects()) std::fprintf(f, "%s\n", name.c_str());
+        std::fclose(f);
+    }
+}
+}  // namespace
+
 int main(int argc, char** argv) {
     using namespace plateau;
+    if (std::getenv("PLATEAU_REPORT_LIBRARIES")) std::atexit(report_libraries);
     cli::mpi::init(&argc, &argv);
     // SIGINT/SIGTERM remove the temporary files of outputs being written, then end the process.
     io::install_signal_cleanup();
@@ -38,6 +54,7 @@ int main(int argc, char** argv) {
     cli::register_study(app, chosen);
     cli::register_study_images(app, chosen);
     cli::register_stress(app, chosen);
+    cli::register_design(app, chosen);
     cli::register_cluster(app, chosen);
     cli::register_thickness(app, chosen);
     cli::register_view(app, chosen);

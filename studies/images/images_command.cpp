@@ -15,6 +15,7 @@
 #include "figure.h"
 #include "io/atomic_file.h"
 #include "io/image_io.h"
+#include "render/auto_scheme.h"
 #include "render/distributed.h"
 #include "render/image_study.h"
 
@@ -49,6 +50,8 @@ int run_images(const ImagesOptions& o) {
     const render::SceneSettings s = render::load_scene_or_preset(o.scene, o.preset, sets);
     const auto schemes = spectral::split_scheme_list(o.schemes, "--schemes");
     for (const auto& spec : schemes) {  // validate all first; each render must fit in memory
+        render::validate_scene_scheme(s, spec);
+        if (render::is_auto_scheme(spec)) continue;  // chosen from the built scene
         const auto sch = render::make_scene_scheme(s, spec);
         limits::check_memory(render::render_memory_bytes(s.camera.width, s.camera.height, s.render, sch->node_count(),
                                                          mpi::active() && mpi::size() > 1),
