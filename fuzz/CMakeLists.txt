@@ -60,7 +60,13 @@ file(READ ${PLATEAU_DATA_DIR}/evolver/double_bubble_equal.bodies.csv _csv)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/double_bubble_equal.txt "${_off}\n%%bodies%%\n${_csv}")
 file(GLOB _off_seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/off_mesh/*)
 list(APPEND _off_seeds ${CMAKE_CURRENT_BINARY_DIR}/double_bubble_equal.txt)
+# Evolver datafiles and dumps: the shipped ones and those of the reader's tests.
+file(GLOB _evolver_seeds ${PLATEAU_DATA_DIR}/evolver/*.fe ${PLATEAU_DATA_DIR}/evolver/*.dmp
+     ${PROJECT_SOURCE_DIR}/tests/data/evolver/*.fe ${PROJECT_SOURCE_DIR}/tests/data/evolver/*.dmp)
+file(GLOB _mesh_seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh_file/*)
 
 plateau_add_fuzzer(scene_json scene_json_fuzzer.cpp DICT ${CMAKE_CURRENT_SOURCE_DIR}/scene.dict SEEDS ${_scene_seeds})
 plateau_add_fuzzer(set_override set_override_fuzzer.cpp DICT ${CMAKE_CURRENT_SOURCE_DIR}/scene.dict SEEDS ${_set_seeds})
 plateau_add_fuzzer(off_mesh off_mesh_fuzzer.cpp DICT ${CMAKE_CURRENT_SOURCE_DIR}/off.dict SEEDS ${_off_seeds})
+plateau_add_fuzzer(evolver_file evolver_file_fuzzer.cpp DICT ${CMAKE_CURRENT_SOURCE_DIR}/evolver.dict SEEDS ${_evolver_seeds})
+plateau_add_fuzzer(mesh_file mesh_file_fuzzer.cpp DICT ${CMAKE_CURRENT_SOURCE_DIR}/mesh.dict SEEDS ${_mesh_seeds})

@@ -37,7 +37,7 @@ if(PLATEAU_WITH_MPI)
 endif()
 message(STATUS "Plateau: MPI ${PLATEAU_WITH_MPI}")
 target_link_libraries(plateau_cli PUBLIC plateau::core plateau::viz CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE plateau_compile_options)
+  PRIVATE plateau_compile_options TBB::tbb)
 
 add_executable(plateau cli/main.cpp)
 target_link_libraries(plateau PRIVATE plateau_cli plateau_compile_options)

@@ -24,6 +24,7 @@ plateau_add_test_suite(test_geometry geometry/polytope_test.cpp geometry/interse
   geometry/mesh_test.cpp geometry/symmetry_test.cpp geometry/evolver_test.cpp geometry/mesh_formats_test.cpp)
 plateau_add_test_suite(test_thickness thickness/thickness_field_test.cpp thickness/drainage_test.cpp)
 target_link_libraries(test_thickness PRIVATE TBB::tbb)
+target_link_libraries(test_spectral PRIVATE TBB::tbb)
 
 # Command-line behaviour of the `plateau` program (exit codes, error lines, outputs).
 add_subdirectory(cli)

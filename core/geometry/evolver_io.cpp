@@ -23,8 +23,6 @@ namespace plateau::geometry {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 // ---- Lexer ------------------------------------------------------------------------------------
 
 struct Tok {

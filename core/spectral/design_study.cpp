@@ -366,7 +366,7 @@ ValidationResult validate_designed_set(const std::string& spec_text, double targ
         for (const auto& s : r.schemes) {
             std::vector<double> e;
             for (const auto& p : s.points) e.push_back(p.dE00_R);
-            res.rows.push_back({label, s.name, s.dE00_R.all.max, percentile_of(e, 99), s.dE00_R.all.max_at_nm, 0.0});
+            res.rows.push_back({label, s.name, s.dE00_R.all.max, percentile_of(e, 99), s.dE00_R.all.max_at, 0.0});
         }
         note("  " + label + ": " + schemes.front() + " max " + fmt("%.3g", res.rows[res.rows.size() - 4].max_dE00));
     }

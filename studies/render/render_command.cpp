@@ -275,10 +275,10 @@ int run_render(const RenderOptions& o) {
             std::vector<std::string> files;
             for (const auto& p : {s.output.exr, s.output.png})
                 if (!p.empty()) files.push_back(frame_path(p, f));
-            const std::string why = o.overwrite ? "overwrite" : frame_status(files, hash);
-            if (why.empty()) continue;
+            const std::string state = o.overwrite ? "overwrite" : frame_status(files, hash);
+            if (state.empty()) continue;
             todo.push_back(f);
-            missing += why == "missing", incomplete += why == "incomplete", stale += why == "settings";
+            missing += state == "missing", incomplete += state == "incomplete", stale += state == "settings";
         }
     }
     todo = mpi::broadcast(todo);
@@ -287,14 +287,14 @@ int run_render(const RenderOptions& o) {
     const int K = mpi::active() ? mpi::size() : 1, me = mpi::active() ? mpi::rank() : 0;
     const int reused = o.frames - int(todo.size());
     if (mpi::is_root()) {
-        std::string why;
+        std::string reasons;
         for (auto [n, what] : {std::pair{missing, "missing"}, std::pair{incomplete, "incomplete"},
                                std::pair{stale, "made with other settings"}})
-            if (n > 0) why += (why.empty() ? ": " : ", ") + std::to_string(n) + " " + what;
-        if (o.overwrite && !todo.empty()) why = ": --overwrite";
+            if (n > 0) reasons += (reasons.empty() ? ": " : ", ") + std::to_string(n) + " " + what;
+        if (o.overwrite && !todo.empty()) reasons = ": --overwrite";
         std::printf(
             "sequence %s: %d frames (%zu to render%s; %d reused), rotate4d per frame %s, drift %g; %d rank(s)\n",
-            s.name.c_str(), o.frames, todo.size(), why.c_str(), reused,
+            s.name.c_str(), o.frames, todo.size(), reasons.c_str(), reused,
             o.rotate_per_frame.empty() ? "none" : o.rotate_per_frame.c_str(), o.drift, K);
     }
     if (mpi::is_root() && drainage)
