@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "common/statistics.h"
 #include "common/error.h"
 #include "common/parse.h"
 #include "spectral/study.h"
@@ -25,12 +26,8 @@ std::string fmt(const char* f, double v) {
     return b;
 }
 
-double percentile_of(std::vector<double> v, double q) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    const size_t rank = static_cast<size_t>(std::ceil(q / 100.0 * static_cast<double>(v.size())));
-    return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
-}
+/// The q-th percentile (q in percent) by the program's one definition (common/statistics.h).
+double percentile_of(std::vector<double> v, double q) { return select_percentile(std::span<double>(v), q / 100.0); }
 
 /// The N sequence of the fixed-family scan: every N to 64, every 2nd to 128, every 4th beyond.
 int next_n(int n) { return n < 64 ? n + 1 : n < 128 ? n + 2 : n + 4; }
