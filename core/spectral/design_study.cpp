@@ -7,9 +7,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "common/statistics.h"
 #include "common/error.h"
 #include "common/parse.h"
+#include "common/statistics.h"
 #include "spectral/study.h"
 
 namespace plateau::spectral {
