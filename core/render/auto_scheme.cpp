@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -83,8 +84,9 @@ SceneFilmRange probe_film_range(const CameraSettings& camera, const FilmScene& s
     const size_t rank = static_cast<size_t>(std::ceil(kCoverage * static_cast<double>(angles.size())));
     r.angle_max_deg = std::min(89.0, angles[std::clamp<size_t>(rank, 1, angles.size()) - 1]);
     r.angle_largest_deg = angles.back();
-    r.share_beyond = static_cast<double>(angles.end() - std::upper_bound(angles.begin(), angles.end(), r.angle_max_deg)) /
-                     static_cast<double>(angles.size());
+    r.share_beyond =
+        static_cast<double>(angles.end() - std::upper_bound(angles.begin(), angles.end(), r.angle_max_deg)) /
+        static_cast<double>(angles.size());
     const double span = r.probe_max_nm - r.probe_min_nm;
     r.thickness_min_nm = std::max(field_min_nm, r.probe_min_nm - 0.02 * span);
     r.thickness_max_nm = std::min(field_max_nm, r.probe_max_nm + 0.02 * span);
@@ -93,6 +95,7 @@ SceneFilmRange probe_film_range(const CameraSettings& camera, const FilmScene& s
 }
 
 AutoChoice choose_scheme_for_range(const SceneFilmRange& range, double tol, const spectral::SchemeOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
     // Candidates by node count; at equal N: designed, wavenumber, uniform, gauss.
     struct Candidate {
         size_t nodes;
@@ -112,8 +115,9 @@ AutoChoice choose_scheme_for_range(const SceneFilmRange& range, double tol, cons
         cands.push_back({size_t(n), 2, "uniform" + std::to_string(n)});
         cands.push_back({size_t(n), 3, "gauss" + std::to_string(n)});
     }
-    std::stable_sort(cands.begin(), cands.end(),
-                     [](const Candidate& a, const Candidate& b) { return std::tie(a.nodes, a.order) < std::tie(b.nodes, b.order); });
+    std::stable_sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
+        return std::tie(a.nodes, a.order) < std::tie(b.nodes, b.order);
+    });
     cands.push_back({401, 4, "full"});
 
     spectral::DesignSpec grid_spec;
@@ -150,8 +154,8 @@ AutoChoice choose_scheme_for_range(const SceneFilmRange& range, double tol, cons
     std::string why = "auto:" + format_shortest(tol) + " chose " + out.spec + " (" + std::to_string(out.nodes) +
                       " nodes): max dE00 " + fmt("%.3g", out.max_dE00) + " <= " + format_shortest(tol) +
                       " against the 1 nm reference over films " + fmt("%.0f", range.thickness_min_nm) + "-" +
-                      fmt("%.0f", range.thickness_max_nm) + " nm at 0-" + fmt("%.1f", range.angle_max_deg) +
-                      " deg (" + std::to_string(grid.size()) + " checks)";
+                      fmt("%.0f", range.thickness_max_nm) + " nm at 0-" + fmt("%.1f", range.angle_max_deg) + " deg (" +
+                      std::to_string(grid.size()) + " checks)";
     why += "; the range: a " + std::to_string(range.probe_width) + "x" + std::to_string(range.probe_height) +
            " probe met " + std::to_string(range.hits) + " film hits, " + fmt("%.0f", range.probe_min_nm) + "-" +
            fmt("%.0f", range.probe_max_nm) + " nm (thickness field bounds " + fmt("%.0f", range.field_min_nm) + "-" +
@@ -165,6 +169,8 @@ AutoChoice choose_scheme_for_range(const SceneFilmRange& range, double tol, cons
             why += " " + out.rejected[i].first + " " + fmt("%.3g", out.rejected[i].second) +
                    (i + 1 < out.rejected.size() ? "," : "");
     }
+    why += "; chosen in " + fmt("%.2g", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) +
+           " s";
     out.explanation = why;
     return out;
 }

@@ -13,6 +13,7 @@
 #include "common/error.h"
 #include "common/parse.h"
 #include "optics/thin_film.h"
+#include "spectral/designed.h"
 #include "spectral/scheme_factory.h"
 
 namespace plateau::spectral {
@@ -51,7 +52,20 @@ AdaptiveScheme::AdaptiveScheme(const SchemeOptions& o, double tol) : PerFilmSche
     SchemeOptions plain = o;
     plain.incoherent_above_nm = -1;
     cal->candidates.push_back(make_scheme("incoherent", plain));
+    // The shipped designed sets made for this illuminant and observer (a refit would cost
+    // seconds), each before the fixed families with as many nodes or more.
+    std::vector<std::pair<size_t, std::string>> designed;
+    for (const auto& name : shipped_designed_sets()) {
+        const DesignedSet set = load_designed_set(name, "adaptive");
+        if (colour::Illuminant::parse(set.illuminant).name() == o.illuminant.name() &&
+            colour::parse_observer(set.observer) == o.observer)
+            designed.push_back({set.nodes_nm.size(), "designed:" + name});
+    }
+    std::sort(designed.begin(), designed.end());
+    size_t next_designed = 0;
     for (int n : {3, 4, 5, 6, 8, 10, 12, 16, 20, 24, 32, 40, 48, 64, 80, 96, 128, 160, 200, 256, 320}) {
+        for (; next_designed < designed.size() && designed[next_designed].first <= size_t(n); ++next_designed)
+            cal->candidates.push_back(make_scheme(designed[next_designed].second, plain));
         cal->candidates.push_back(make_scheme("gauss" + std::to_string(n), plain));
         if (n >= 4) cal->candidates.push_back(make_scheme("wavenumber" + std::to_string(n), plain));
     }

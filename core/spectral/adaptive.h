@@ -4,7 +4,8 @@
 // How it chooses. The film's colour depends on (optical path u = 2 n₀ d cos θt, cos θi), so the
 // (u, θ) plane is cut into cells (25 nm in u up to 2 µm, 100 nm to 10 µm, 500 nm to 40 µm, one
 // cell beyond; 8 angle bands). At construction every cell is calibrated once: candidates are
-// tried from the cheapest (the incoherent limit, then gaussN / wavenumberN for N = 3 … 320, then
+// tried from the cheapest (the incoherent limit, then gaussN / wavenumberN for N = 3 … 320 with
+// the shipped designed sets of the same illuminant and observer placed by their node count, then
 // full) on sample points spaced ≤ 20 nm in u across the cell and at its angle edges and middle;
 // the first whose largest ΔE00 (reflected and transmitted) stays ≤ 0.5·TOL is chosen for the
 // cell. The factor 0.5 covers the points between samples; `plateau study sampling` verifies the

@@ -58,7 +58,7 @@ DesignSpec design_spec_of(const DesignedSet& set) {
 
 // ---- the minimal-N curve ------------------------------------------------------------------
 
-CurveResult run_design_curve(const CurveConfig& c, const DesignProgress& progress) {
+CurveResult run_design_curve(const CurveConfig& c, const DesignProgress& progress, const CurveRangeDone& range_done) {
     const auto t0 = std::chrono::steady_clock::now();
     CurveResult res;
     res.config = c;
@@ -174,6 +174,8 @@ CurveResult run_design_curve(const CurveConfig& c, const DesignProgress& progres
                          (p.nodes > 0 ? std::to_string(p.nodes) : "(none)") + " (max " + fmt("%.3g", p.max_dE00) + ")");
             res.points.push_back(p);
         }
+        res.seconds = seconds_since(t0);
+        if (range_done) range_done(res);
     }
     res.seconds = seconds_since(t0);
     return res;
@@ -234,6 +236,8 @@ std::string curve_markdown(const CurveResult& r) {
     std::sort(targets.begin(), targets.end());
     for (double D : r.config.ranges_nm)
         for (double t : targets) {
+            if (std::none_of(r.points.begin(), r.points.end(), [&](const CurvePoint& p) { return p.range_nm == D; }))
+                continue;  // not measured (yet)
             out += "| 0–" + format_shortest(D) + " nm | " + format_shortest(t) + " |";
             int designed = -1, best = -1;
             for (const auto& m : methods)

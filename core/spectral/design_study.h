@@ -8,6 +8,7 @@
 //     averaged and tracked polarisation — each against the fixed families at the same N.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,10 @@ struct CurveConfig {
     std::vector<std::string> families{"uniform", "wavenumber", "gauss"};
     int max_fixed_nodes = 512, max_designed_nodes = 160;
 };
+
+struct CurveResult;
+/// Called after each range with the results so far (so a long run leaves its partial table).
+using CurveRangeDone = std::function<void(const CurveResult& so_far)>;
 
 /// The smallest N of one method that keeps the held-out max ΔE00 (reflected) ≤ target over 0–D;
 /// nodes = −1 when none up to the method's limit does.
@@ -55,7 +60,8 @@ struct CurveResult {
 /// and every 4th beyond, the skipped N checked below a hit); the designer by a growing search
 /// (+30 % per step from the N found for a larger target or a smaller range, at most the best
 /// fixed family's N) then bisection, one designer run per tried N, cached across targets.
-CurveResult run_design_curve(const CurveConfig& config, const DesignProgress& progress = {});
+CurveResult run_design_curve(const CurveConfig& config, const DesignProgress& progress = {},
+                             const CurveRangeDone& range_done = {});
 std::string curve_json(const CurveResult& result);
 std::string curve_csv(const CurveResult& result);
 /// A Markdown table: rows D, columns target × method.

@@ -287,12 +287,16 @@ int run_design_curve(const CurveOptionText& o) {
         std::printf("%s\n", line.c_str());
         std::fflush(stdout);
     };
-    const auto r = spectral::run_design_curve(c, progress);
+    // Every output is rewritten (atomically) after each range, so a long run that is stopped
+    // leaves the complete ranges behind.
+    const auto write_all = [&](const spectral::CurveResult& r) {
+        if (!o.json.empty()) io::write_text_file(o.json, spectral::curve_json(r));
+        if (!o.csv.empty()) io::write_text_file(o.csv, spectral::curve_csv(r));
+        if (!o.md.empty()) io::write_text_file(o.md, spectral::curve_markdown(r));
+        if (!o.png.empty()) write_curve_png(r, o.png, width, height);
+    };
+    const auto r = spectral::run_design_curve(c, progress, write_all);
     std::printf("minimal N (held-out max dE00 at that N), %.0f s:\n%s", r.seconds, spectral::curve_markdown(r).c_str());
-    if (!o.json.empty()) io::write_text_file(o.json, spectral::curve_json(r));
-    if (!o.csv.empty()) io::write_text_file(o.csv, spectral::curve_csv(r));
-    if (!o.md.empty()) io::write_text_file(o.md, spectral::curve_markdown(r));
-    if (!o.png.empty()) write_curve_png(r, o.png, width, height);
     for (const auto& [path, what] :
          {std::pair{o.json, "JSON"}, std::pair{o.csv, "CSV"}, std::pair{o.md, "Markdown"}, std::pair{o.png, "PNG"}})
         if (!path.empty()) std::printf("  wrote %s %s\n", what, path.c_str());
