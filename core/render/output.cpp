@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "common/error.h"
+#include "common/statistics.h"
 #include "io/atomic_file.h"
 #include "io/ocio.h"
 
@@ -59,14 +60,15 @@ double auto_exposure_stops(const RenderResult& r) {
     y.reserve(r.xyz.size() / 3);
     for (size_t i = 1; i < r.xyz.size(); i += 3) y.push_back(r.xyz[i]);
     if (y.empty()) return 0;
-    const size_t k = size_t(0.99 * double(y.size() - 1));
-    std::nth_element(y.begin(), y.begin() + long(k), y.end());
-    return y[k] > 1e-6 ? std::log2(0.8 / y[k]) : 0.0;
+    const double p = select_percentile(std::span<float>(y), 0.99);
+    return p > 1e-6 ? std::log2(0.8 / p) : 0.0;
 }
 
 double write_render_outputs(const RenderResult& r, const OutputSettings& o,
                             const std::vector<io::ImageAttribute>& metadata) {
     double exposure = o.exposure_stops;
+    // The EXR, the PNG and the OCIO config appear together or not at all.
+    io::OutputGroup group;
     if (!o.exr.empty()) io::write_exr(o.exr, render_exr_image(r, o.colorspace, metadata), o.compression);
     if (!o.png.empty()) {
         if (o.exposure_auto) exposure = auto_exposure_stops(r);
@@ -82,7 +84,17 @@ double write_render_outputs(const RenderResult& r, const OutputSettings& o,
         io::write_png(o.png, r.width, r.height, 3, px, attrs);
     }
     if (!o.ocio.empty()) io::write_ocio_config(o.ocio);
+    group.commit();
     return exposure;
+}
+
+double render_memory_bytes(int width, int height, const RenderSettings& rs, size_t spectral_nodes, bool gathered) {
+    const bool any_aov = !rs.aovs.empty() || !rs.shortcuts.skip_unused_aovs;
+    // The renderer keeps all seven AOV planes while rendering when any is asked for.
+    const double channels = 3.0 + (any_aov ? 7.0 : 0.0) + (rs.spectral ? double(spectral_nodes) : 0.0);
+    const double pixels = double(width) * double(height);
+    // Result + EXR image (+ the gather buffer), then RGB for the EXR, RGB and bytes for the PNG.
+    return pixels * sizeof(float) * (channels * (gathered ? 3.0 : 2.0) + 3.0 + 3.0 + 1.0);
 }
 
 }  // namespace plateau::render

@@ -1,5 +1,6 @@
 // Plateau — scenes: SceneSettings to the cluster, tracer, environment and thickness field a
 // render needs, the scene's scheme, and the metadata written with a render.
+#include <chrono>
 #include <filesystem>
 #include <map>
 
@@ -12,6 +13,7 @@
 #include "optics/ior.h"
 #include "render/auto_scheme.h"
 #include "render/scene.h"
+#include "thickness/drainage.h"
 
 namespace plateau::render {
 
@@ -93,6 +95,20 @@ FilmScene BuiltScene::scene() const {
     fs.environment = environment.get();
     const thickness::ThicknessField* f = field.get();
     const std::vector<thickness::BubbleFrame>* frames = &film_frames;
+    if (drainage) {
+        const thickness::DrainageField* d = drainage.get();
+        const thickness::DrainageState* st = drainage_state.get();
+        if (to_material) {
+            const std::vector<int>* ref = &reference_film;
+            const auto* map = &to_material;
+            fs.thickness_nm = [d, st, ref, map](int film, const V3d& p) {
+                return d->thickness_nm((*ref)[size_t(film)], (*map)(p), *st);
+            };
+        } else {
+            fs.thickness_nm = [d, st](int film, const V3d& p) { return d->thickness_nm(film, p, *st); };
+        }
+        return fs;
+    }
     if (to_material) {
         const std::vector<int>* ref = &reference_film;
         const auto* map = &to_material;
@@ -117,6 +133,9 @@ geometry::ClusterOptions cluster_options(const ClusterSettings& c) {
     co.rotate4d_deg = c.rotate4d_deg;
     co.left_quaternion = c.quaternion;
     co.bodies_path = c.bodies;
+    co.evolve = c.evolve;
+    co.up = c.up;
+    co.evolve_timeout_s = c.evolve_timeout_s;
     return co;
 }
 
@@ -197,6 +216,12 @@ BuiltScene build_scene(const SceneSettings& s, const AnimationFrame& af) {
         const V3d shift = s.thickness.up * (af.drift_per_frame * af.frame);
         b.to_material = [shift](const V3d& p) { return p + shift; };
     }
+    if (ref.drainage) {
+        const auto t0 = std::chrono::steady_clock::now();
+        b.drainage = ref.drainage;
+        b.drainage_state = ref.drainage->solve(af.time_s.value_or(s.thickness.time_s));
+        b.drainage_solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     return b;
 }
 
@@ -206,6 +231,12 @@ BuiltScene build_scene(const SceneSettings& s) {
     finish_scene(s, b);
     for (size_t f = 0; f < b.cluster->films().size(); ++f)
         b.film_frames.push_back(thickness::bubble_frame(b.cluster->film_bubble(int(f)).bounds, s.thickness.up));
+    if (s.thickness.model == thickness::ThicknessModel::Drainage) {
+        const auto t0 = std::chrono::steady_clock::now();
+        b.drainage = thickness::make_drainage_field(*b.cluster, s.thickness);
+        b.drainage_state = b.drainage->solve(s.thickness.time_s);
+        b.drainage_solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     return b;
 }
 
@@ -215,11 +246,7 @@ std::vector<io::ImageAttribute> render_metadata(const SceneSettings& s, const Re
     const auto add = [&](const char* name, bool on) {
         shortcuts += std::string(shortcuts.empty() ? "" : ",") + name + "=" + (on ? "on" : "off");
     };
-    add("skip_misses", rs.shortcuts.skip_misses);
-    add("early_termination", rs.shortcuts.early_termination);
-    add("single_polarisation", rs.shortcuts.single_polarisation);
-    add("recurrence", rs.shortcuts.recurrence);
-    add("skip_unused_aovs", rs.shortcuts.skip_unused_aovs);
+    for (const auto& sh : shortcut_table()) add(sh.name, rs.shortcuts.*sh.flag);
     return {
         {"plateau:version", std::string(PLATEAU_VERSION_STRING) + " (" + PLATEAU_GIT_DESCRIBE + ")"},
         {"plateau:scene", s.source},
