@@ -32,7 +32,7 @@ struct ShortcutStudyEntry {
     double time_with_s = 0, time_without_s = 0;  ///< medians of the repeats
     double saved_s() const { return time_without_s - time_with_s; }
     /// Per-pixel ΔE00 that the shortcut adds: the image with it against the image without it.
-    ImageErrorStats dE00;
+    DeltaEStats dE00;
     size_t pixels_changed = 0;      ///< pixels whose XYZ differ in any bit
     double max_abs_dY = 0;          ///< largest |ΔY| of a pixel (environment units: D65 of scale 1 has Y = 1)
     long long terminated_rays = 0;  ///< rays stopped early with the shortcut on

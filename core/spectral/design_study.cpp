@@ -25,12 +25,6 @@ std::string fmt(const char* f, double v) {
     return b;
 }
 
-double percentile_of(std::vector<double> v, double q) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    const size_t rank = static_cast<size_t>(std::ceil(q / 100.0 * static_cast<double>(v.size())));
-    return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
-}
 
 /// The N sequence of the fixed-family scan: every N to 64, every 2nd to 128, every 4th beyond.
 int next_n(int n) { return n < 64 ? n + 1 : n < 128 ? n + 2 : n + 4; }
@@ -368,9 +362,7 @@ ValidationResult validate_designed_set(const std::string& spec_text, double targ
         const StudyResult r = run_sampling_study(c);
         const std::string label = "stack of 4 films, polarisation " + to_string(pol);
         for (const auto& s : r.schemes) {
-            std::vector<double> e;
-            for (const auto& p : s.points) e.push_back(p.dE00_R);
-            res.rows.push_back({label, s.name, s.dE00_R.all.max, percentile_of(e, 99), s.dE00_R.all.max_at_nm, 0.0});
+            res.rows.push_back({label, s.name, s.dE00_R.all.max, s.dE00_R.all.p99, s.dE00_R.all.max_at, 0.0});
         }
         note("  " + label + ": " + schemes.front() + " max " + fmt("%.3g", res.rows[res.rows.size() - 4].max_dE00));
     }

@@ -15,6 +15,7 @@
 #include <tuple>
 
 #include "colour/delta_e.h"
+#include "common/statistics.h"
 #include "common/error.h"
 #include "common/parse.h"
 #include "common/random.h"
@@ -269,12 +270,8 @@ void true_errors(const Data& D, const NodeValues& V, std::span<const XYZ> w, std
     });
 }
 
-double percentile_of(std::vector<double> v, double q) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    const size_t rank = static_cast<size_t>(std::ceil(q / 100.0 * static_cast<double>(v.size())));
-    return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
-}
+/// The q-th percentile (q in percent) by the program's one definition (common/statistics.h).
+double percentile_of(std::vector<double> v, double q) { return select_percentile(std::span<double>(v), q / 100.0); }
 
 DesignStats stats_of(const Data& D, const std::vector<double>& eR, const std::vector<double>& eT, double q) {
     DesignStats st;

@@ -224,9 +224,9 @@ int run_render(const RenderOptions& o) {
 
     const auto t0 = std::chrono::steady_clock::now();
     const render::BuiltScene built = render::build_scene(s);
-    std::string why;
-    const auto scheme = render::make_scene_scheme(s, built, s.scheme, &why);
-    if (!why.empty() && mpi::is_root()) std::printf("%s\n", why.c_str());
+    std::string chosen;
+    const auto scheme = render::make_scene_scheme(s, built, s.scheme, &chosen);
+    if (!chosen.empty() && mpi::is_root()) std::printf("%s\n", chosen.c_str());
     if (render::is_auto_scheme(s.scheme)) check_render_memory(*scheme);
     const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
