@@ -47,6 +47,7 @@ add_library(plateau_core SHARED
   common/parse.cpp
   common/json_reader.cpp
   common/statistics.cpp
+  common/thread_limit.cpp
   common/module.cpp
   optics/ior.cpp
   optics/stress.cpp

@@ -25,7 +25,6 @@ std::string fmt(const char* f, double v) {
     return b;
 }
 
-
 /// The N sequence of the fixed-family scan: every N to 64, every 2nd to 128, every 4th beyond.
 int next_n(int n) { return n < 64 ? n + 1 : n < 128 ? n + 2 : n + 4; }
 

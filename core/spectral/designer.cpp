@@ -15,10 +15,10 @@
 #include <tuple>
 
 #include "colour/delta_e.h"
-#include "common/statistics.h"
 #include "common/error.h"
 #include "common/parse.h"
 #include "common/random.h"
+#include "common/statistics.h"
 
 namespace plateau::spectral {
 

@@ -2,8 +2,6 @@
 // (core/spectral/designer.h) and writes a designed set (core/spectral/designed.h) that any
 // command takes as `designed:FILE.json`; `design curve` measures the minimal-N curve (the
 // smallest N that keeps ΔE00 under a target, designed against the fixed families).
-#include <tbb/global_control.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,6 +12,7 @@
 #include "cli/options.h"
 #include "common/error.h"
 #include "common/parse.h"
+#include "common/thread_limit.h"
 #include "common/version.h"
 #include "figure.h"
 #include "io/atomic_file.h"
@@ -90,10 +89,7 @@ int run_design_nodes(const DesignOptionText& o) {
     const long threads = parse_int(o.threads, "--threads", 0, 4096);
     if (o.out.empty()) throw Error("--out: a file name is required (e.g. --out d1um.json)");
     check_output_path(o.out, "--out");
-    std::unique_ptr<tbb::global_control> limit;
-    if (threads > 0)
-        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                      static_cast<size_t>(threads));
+    const ThreadLimit limit(threads);
     const auto progress = [](const std::string& line) {
         std::printf("%s\n", line.c_str());
         std::fflush(stdout);
@@ -244,7 +240,11 @@ void write_curve_png(const spectral::CurveResult& r, const std::string& path, in
                 }
             pts.x = line.x;
             pts.y = line.y;
-            p.series.push_back(std::move(line));
+            if (line.x.size() >= 2) {
+                p.series.push_back(std::move(line));
+            } else {
+                pts.label = line.label;  // one range: a point, no line
+            }
             if (!pts.x.empty()) p.series.push_back(std::move(pts));
         }
         p.notes.push_back("a missing point: no N up to the limit reaches the target");
@@ -279,10 +279,7 @@ int run_design_curve(const CurveOptionText& o) {
          {std::pair{o.csv, "--csv"}, std::pair{o.png, "--png"}, std::pair{o.json, "--json"}, std::pair{o.md, "--md"}})
         if (!path.empty()) check_output_path(path, what);
     const long threads = parse_int(d.threads, "--threads", 0, 4096);
-    std::unique_ptr<tbb::global_control> limit;
-    if (threads > 0)
-        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                      static_cast<size_t>(threads));
+    const ThreadLimit limit(threads);
     const auto progress = [](const std::string& line) {
         std::printf("%s\n", line.c_str());
         std::fflush(stdout);
@@ -314,10 +311,7 @@ int run_design_validate(const ValidateOptionText& o) {
         if (!path.empty()) check_output_path(path, what);
     const std::string spec = o.set.starts_with("designed:") ? o.set : "designed:" + o.set;
     spectral::load_designed_set(std::string_view(spec).substr(9), "SET");  // fail early on a bad set
-    std::unique_ptr<tbb::global_control> limit;
-    if (threads > 0)
-        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                      static_cast<size_t>(threads));
+    const ThreadLimit limit(threads);
     const auto r = spectral::validate_designed_set(spec, target, [](const std::string& line) {
         std::printf("%s\n", line.c_str());
         std::fflush(stdout);

@@ -2,7 +2,6 @@
 #include "spectral/designed.h"
 
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstring>
@@ -10,6 +9,7 @@
 
 #include "colour/delta_e.h"
 #include "common/parse.h"
+#include "common/thread_limit.h"
 #include "spectral/designer.h"
 #include "support/error_of.h"
 
@@ -129,11 +129,11 @@ TEST(Designer, DeterministicForASeedAndAnyThreadCount) {
     s.starts = 4;  // includes a seeded basin hop
     DesignResult one, two;
     {
-        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+        const ThreadLimit limit(1);
         one = design_nodes(s);
     }
     {
-        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 3);
+        const ThreadLimit limit(3);
         two = design_nodes(s);
     }
     ASSERT_EQ(one.nodes_nm.size(), two.nodes_nm.size());

@@ -250,6 +250,23 @@ TEST(AdaptiveScheme, StaysWithinItsToleranceAndUsesFewNodesForThinFilms) {
     EXPECT_EQ(a.choose(1e5, 1).name(), "incoherent");
 }
 
+// The shipped designed sets (data/designed) hold max ΔE00 ≤ 0.46 over their ranges at 0–60°, far
+// below the fixed families at the same N (docs/schemes.md), so in some cells of 0–2 µm they must be
+// the cheapest candidate that passes the calibration (regression of the candidate list, not a
+// physical claim).
+TEST(AdaptiveScheme, CalibratesTheShippedDesignedSetsAsCandidates) {
+    SchemeOptions o;
+    AdaptiveScheme a(o, 1.0);
+    int designed = 0;
+    for (double d = 0; d <= 2000; d += 25)
+        designed += a.choose(d, std::cos(30 * std::numbers::pi / 180)).name().starts_with("designed:");
+    EXPECT_GT(designed, 0);
+    // Another observer: the sets (made for CIE 1931) are not candidates (a refit would cost seconds).
+    o.observer = colour::Observer::CIE1964_10deg;
+    AdaptiveScheme b(o, 1.0);
+    for (double d = 0; d <= 2000; d += 25) EXPECT_FALSE(b.choose(d, 1).name().starts_with("designed:")) << d;
+}
+
 TEST(Schemes, BadSpecsOfTheNewSchemesAreErrors) {
     SchemeOptions o;
     for (const char* bad :
