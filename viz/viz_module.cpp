@@ -8,9 +8,9 @@
 namespace plateau::viz {
 namespace {
 const VizModule kTable = {
-    &series_style,     &render_figure,      &save_figure_png, &nice_ticks,      &palette_colour,
-    &ensure_display,   &has_user_display,   &write_vtp,       &run_viewer,      &view_auto_exposure,
-    &viewer_key_help,  &export_view_vtp,    &scheme_array_suffix,
+    &series_style,    &render_figure,    &save_figure_png,     &nice_ticks, &palette_colour,
+    &ensure_display,  &has_user_display, &write_vtp,           &run_viewer, &view_auto_exposure,
+    &viewer_key_help, &export_view_vtp,  &scheme_array_suffix,
 };
 }  // namespace
 }  // namespace plateau::viz

@@ -43,8 +43,8 @@ std::vector<std::string> loaded_objects();
 }  // namespace plateau::modules
 
 /// Defines the entry point of module `name` returning `table` (an object of type `Type`).
-#define PLATEAU_MODULE_EXPORT(name, Type, table)                                                      \
-    extern "C" __attribute__((visibility("default"))) const void* plateau_module_##name(std::uint32_t abi, \
-                                                                                         std::size_t size) { \
-        return abi == Type::kAbi && size == sizeof(Type) ? static_cast<const void*>(&(table)) : nullptr;     \
+#define PLATEAU_MODULE_EXPORT(name, Type, table)                                                         \
+    extern "C" __attribute__((visibility("default")))                                                    \
+    const void* plateau_module_##name(std::uint32_t abi, std::size_t size) {                             \
+        return abi == Type::kAbi && size == sizeof(Type) ? static_cast<const void*>(&(table)) : nullptr; \
     }

@@ -35,15 +35,15 @@ namespace {
 
 struct ExrCompression {
     Imf::Compression method;
-    int zip_level = -1;     ///< -1 = OpenEXR's default
-    float dwa_level = -1;   ///< -1 = OpenEXR's default
+    int zip_level = -1;    ///< -1 = OpenEXR's default
+    float dwa_level = -1;  ///< -1 = OpenEXR's default
 };
 
 ExrCompression parse_exr_compression(const std::string& text, const std::string& path) {
     static const std::pair<const char*, Imf::Compression> methods[] = {
-        {"none", Imf::NO_COMPRESSION},   {"rle", Imf::RLE_COMPRESSION},   {"zips", Imf::ZIPS_COMPRESSION},
-        {"zip", Imf::ZIP_COMPRESSION},   {"piz", Imf::PIZ_COMPRESSION},   {"pxr24", Imf::PXR24_COMPRESSION},
-        {"b44", Imf::B44_COMPRESSION},   {"b44a", Imf::B44A_COMPRESSION}, {"dwaa", Imf::DWAA_COMPRESSION},
+        {"none", Imf::NO_COMPRESSION},  {"rle", Imf::RLE_COMPRESSION},   {"zips", Imf::ZIPS_COMPRESSION},
+        {"zip", Imf::ZIP_COMPRESSION},  {"piz", Imf::PIZ_COMPRESSION},   {"pxr24", Imf::PXR24_COMPRESSION},
+        {"b44", Imf::B44_COMPRESSION},  {"b44a", Imf::B44A_COMPRESSION}, {"dwaa", Imf::DWAA_COMPRESSION},
         {"dwab", Imf::DWAB_COMPRESSION}};
     const auto colon = text.find(':');
     const std::string name = text.substr(0, colon);
@@ -51,8 +51,9 @@ ExrCompression parse_exr_compression(const std::string& text, const std::string&
     for (const auto& [n, m] : methods)
         if (name == n) c.method = m;
     if (c.method == Imf::NUM_COMPRESSION_METHODS)
-        throw Error(path + ": unknown EXR compression '" + text + "' (none, rle, zips, zip, piz, pxr24, b44, b44a, "
-                           "dwaa, dwab)");
+        throw Error(path + ": unknown EXR compression '" + text +
+                    "' (none, rle, zips, zip, piz, pxr24, b44, b44a, "
+                    "dwaa, dwab)");
     if (colon != std::string::npos) {
         const std::string level = text.substr(colon + 1), what = path + ": EXR compression '" + text + "'";
         if (c.method == Imf::ZIP_COMPRESSION || c.method == Imf::ZIPS_COMPRESSION)
@@ -187,9 +188,9 @@ bool png_write_job(PngJob& job) {
 }
 
 int png_filters(const std::string& name, const std::string& path) {
-    static const std::pair<const char*, int> filters[] = {
-        {"adaptive", PNG_ALL_FILTERS}, {"none", PNG_FILTER_NONE},   {"sub", PNG_FILTER_SUB},
-        {"up", PNG_FILTER_UP},         {"average", PNG_FILTER_AVG}, {"paeth", PNG_FILTER_PAETH}};
+    static const std::pair<const char*, int> filters[] = {{"adaptive", PNG_ALL_FILTERS}, {"none", PNG_FILTER_NONE},
+                                                          {"sub", PNG_FILTER_SUB},       {"up", PNG_FILTER_UP},
+                                                          {"average", PNG_FILTER_AVG},   {"paeth", PNG_FILTER_PAETH}};
     for (const auto& [n, f] : filters)
         if (name == n) return f;
     throw Error(path + ": unknown PNG filter '" + name + "' (adaptive, none, sub, up, average, paeth)");
@@ -242,12 +243,7 @@ void png_write(const std::string& path, int width, int height, int nchannels, st
 }
 
 const ImageModule kTable = {
-    &exr_write,
-    &png_write,
-    &ocio_impl::config_text,
-    &ocio_impl::convert,
-    &ocio_impl::display,
-    &ocio_impl::description,
+    &exr_write, &png_write, &ocio_impl::config_text, &ocio_impl::convert, &ocio_impl::display, &ocio_impl::description,
 };
 
 }  // namespace

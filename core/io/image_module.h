@@ -21,8 +21,8 @@ struct ImageModule {
                       const PngStorage& storage);
     std::string (*ocio_config_text)();
     void (*ocio_convert)(std::span<float> rgb, std::string_view from, std::string_view to);
-    void (*ocio_display)(std::span<float> rgb, double exposure_stops, std::string_view from,
-                         std::string_view display, std::string_view view);
+    void (*ocio_display)(std::span<float> rgb, double exposure_stops, std::string_view from, std::string_view display,
+                         std::string_view view);
     std::string (*ocio_description)();
 };
 

@@ -1,8 +1,5 @@
 // Plateau — the OpenColorIO half of the "image" module (io/image_module.h): Plateau's config,
 // built in code, and the processors applied to pixels.
-#include "io/image_module.h"
-#include "io/ocio.h"
-
 #include <OpenColorIO/OpenColorIO.h>
 
 #include <cstdio>
@@ -11,6 +8,8 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "io/image_module.h"
+#include "io/ocio.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -218,9 +217,7 @@ void display(std::span<float> rgb, double exposure_stops, std::string_view from,
     apply_processor(cpu, rgb);
 }
 
-std::string description() {
-    return std::string("OpenColorIO ") + OCIO::GetVersion() + ", Plateau built-in config";
-}
+std::string description() { return std::string("OpenColorIO ") + OCIO::GetVersion() + ", Plateau built-in config"; }
 
 }  // namespace ocio_impl
 

@@ -33,8 +33,8 @@ struct Block {
 }  // namespace
 
 const std::vector<std::string_view>& film_table_columns() {
-    static const std::vector<std::string_view> c = {"thickness_nm", "angle_deg", "wavelength_nm", "Rs", "Rp",
-                                                    "Ts",           "Tp",        "R",             "T"};
+    static const std::vector<std::string_view> c = {
+        "thickness_nm", "angle_deg", "wavelength_nm", "Rs", "Rp", "Ts", "Tp", "R", "T"};
     return c;
 }
 
@@ -55,8 +55,8 @@ void write_film_table(const FilmGrid& grid, const IorModel& ior, FilmTableFormat
         head = "{\n  \"columns\": [";
         for (size_t c = 0; c < film_table_columns().size(); ++c)
             head += std::string(c ? ", \"" : "\"") + std::string(film_table_columns()[c]) + "\"";
-        head += "],\n  \"ior\": \"" + ior.to_string() + "\",\n  \"count\": " + std::to_string(total) +
-                ",\n  \"rows\": [";
+        head +=
+            "],\n  \"ior\": \"" + ior.to_string() + "\",\n  \"count\": " + std::to_string(total) + ",\n  \"rows\": [";
     } else {
         for (size_t c = 0; c < film_table_columns().size(); ++c)
             head += std::string(c ? "," : "") + std::string(film_table_columns()[c]);
@@ -78,27 +78,22 @@ void write_film_table(const FilmGrid& grid, const IorModel& ior, FilmTableFormat
     std::uint64_t next = 0;
     const size_t tokens = 4 * std::max(1u, std::thread::hardware_concurrency());
     tbb::parallel_pipeline(
-        tokens,
-        tbb::make_filter<void, Block>(tbb::filter_mode::serial_in_order,
-                                      [&](tbb::flow_control& fc) {
-                                          Block b;
-                                          if (next >= total) {
-                                              fc.stop();
-                                              return b;
-                                          }
-                                          b.first = next;
-                                          b.count = std::min(kBlockRows, total - next);
-                                          next += b.count;
-                                          std::lock_guard lock(pool_mutex);
-                                          if (!pool.empty()) {
-                                              b.text = std::move(pool.back());
-                                              pool.pop_back();
-                                          }
-                                          return b;
-                                      }) &
-            tbb::make_filter<Block, Block>(
-                tbb::filter_mode::parallel,
-                [&](Block b) {
+        tokens, tbb::make_filter<void, Block>(tbb::filter_mode::serial_in_order, [&](tbb::flow_control& fc) {
+                    Block b;
+                    if (next >= total) {
+                        fc.stop();
+                        return b;
+                    }
+                    b.first = next;
+                    b.count = std::min(kBlockRows, total - next);
+                    next += b.count;
+                    std::lock_guard lock(pool_mutex);
+                    if (!pool.empty()) {
+                        b.text = std::move(pool.back());
+                        pool.pop_back();
+                    }
+                    return b;
+                }) & tbb::make_filter<Block, Block>(tbb::filter_mode::parallel, [&](Block b) {
                     b.text.clear();
                     b.text.reserve(size_t(b.count) * 200);
                     for (std::uint64_t r = b.first; r < b.first + b.count; ++r) {
@@ -117,12 +112,11 @@ void write_film_table(const FilmGrid& grid, const IorModel& ior, FilmTableFormat
                         b.text += json ? "]" : "\n";
                     }
                     return b;
-                }) &
-            tbb::make_filter<Block, void>(tbb::filter_mode::serial_in_order, [&](Block b) {
-                sink(b.text);
-                std::lock_guard lock(pool_mutex);
-                pool.push_back(std::move(b.text));
-            }));
+                }) & tbb::make_filter<Block, void>(tbb::filter_mode::serial_in_order, [&](Block b) {
+                    sink(b.text);
+                    std::lock_guard lock(pool_mutex);
+                    pool.push_back(std::move(b.text));
+                }));
     if (json) sink("\n  ]\n}\n");
 }
 

@@ -15,9 +15,7 @@ namespace plateau::optics {
 
 struct FilmGrid {
     std::vector<double> thickness_nm, angle_deg, wavelength_nm;
-    std::uint64_t size() const {
-        return std::uint64_t(thickness_nm.size()) * angle_deg.size() * wavelength_nm.size();
-    }
+    std::uint64_t size() const { return std::uint64_t(thickness_nm.size()) * angle_deg.size() * wavelength_nm.size(); }
 };
 
 enum class FilmTableFormat { Csv, Json };

@@ -5,7 +5,9 @@ namespace plateau::render {
 AovValues evaluate_aov(Aov aov, const FirstHit& h) {
     switch (aov) {
         case Aov::ThicknessNm:
-            return {"thickness_nm", "thickness of the first film hit (nm), 0 for a miss", 1,
+            return {"thickness_nm",
+                    "thickness of the first film hit (nm), 0 for a miss",
+                    1,
                     {float(h.any ? h.thickness_nm : 0.0)}};
         case Aov::Hits:
             return {"hits", "films the camera ray crosses", 1, {float(h.hits)}};
@@ -14,11 +16,11 @@ AovValues evaluate_aov(Aov aov, const FirstHit& h) {
         case Aov::FilmId:
             return {"film_id", "index of the first film hit, -1 for a miss", 1, {float(h.any ? h.film : -1)}};
         case Aov::Normal:
-            return {"normal",
-                    "unit normal of the first film hit, 0 for a miss",
-                    3,
-                    {h.any ? float(h.normal.x) : 0.0f, h.any ? float(h.normal.y) : 0.0f,
-                     h.any ? float(h.normal.z) : 0.0f}};
+            return {
+                "normal",
+                "unit normal of the first film hit, 0 for a miss",
+                3,
+                {h.any ? float(h.normal.x) : 0.0f, h.any ? float(h.normal.y) : 0.0f, h.any ? float(h.normal.z) : 0.0f}};
         case Aov::Count:
             break;
     }

@@ -16,8 +16,8 @@
 #include "common/version.h"
 #include "geometry/cluster_factory.h"
 #include "geometry/evolver_io.h"
-#include "render/auto_scheme.h"
 #include "render/aov.h"
+#include "render/auto_scheme.h"
 #include "render/presets.h"
 #include "render/scene.h"
 
@@ -272,7 +272,8 @@ SceneSettings parse_scene(const std::string& text, const std::string& filename, 
     if (is_auto_scheme(s.scheme)) {
         validate_scene_scheme(s, s.scheme);
         if (s.render.spectral)
-            throw Error(filename + ": output.spectral: needs a named deterministic spectral-path scheme (render.scheme is " +
+            throw Error(filename +
+                        ": output.spectral: needs a named deterministic spectral-path scheme (render.scheme is " +
                         s.scheme + ", chosen only when the scene is built)");
     } else {
         const auto scheme = make_scene_scheme(s, s.scheme);

@@ -172,10 +172,11 @@ void write_disk(const fs::path& file, const std::string& full_key, const std::ve
 
 namespace detail {
 
-std::shared_ptr<const void> cached_table(const std::type_info& type, const std::string& key, const std::string& what,
-                                         const std::function<std::shared_ptr<const void>()>& build,
-                                         const std::function<std::vector<char>(const void*)>& save,
-                                         const std::function<std::shared_ptr<const void>(std::span<const char>)>& load) {
+std::shared_ptr<const void> cached_table(
+    const std::type_info& type, const std::string& key, const std::string& what,
+    const std::function<std::shared_ptr<const void>()>& build,
+    const std::function<std::vector<char>(const void*)>& save,
+    const std::function<std::shared_ptr<const void>(std::span<const char>)>& load) {
     auto& c = cache();
     std::shared_ptr<Entry> entry;
     {

@@ -55,10 +55,10 @@ std::shared_ptr<const T> cached_table(const std::string& key, const std::string&
 
 /// What the cache did in this process (tests, reports).
 struct TableCacheStats {
-    int built = 0;             ///< tables computed
-    int read_from_disk = 0;    ///< tables read from PLATEAU_CACHE_DIR
-    int written_to_disk = 0;   ///< tables stored in PLATEAU_CACHE_DIR
-    int reused = 0;            ///< requests answered from memory
+    int built = 0;            ///< tables computed
+    int read_from_disk = 0;   ///< tables read from PLATEAU_CACHE_DIR
+    int written_to_disk = 0;  ///< tables stored in PLATEAU_CACHE_DIR
+    int reused = 0;           ///< requests answered from memory
 };
 TableCacheStats table_cache_stats();
 

@@ -2,12 +2,13 @@
 // The C API only: skip Open MPI's / MPICH's deprecated C++ bindings.
 #define OMPI_SKIP_MPICXX 1
 #define MPICH_SKIP_MPICXX 1
+#include "cli/mpi_module.h"
+
 #include <mpi.h>
 
 #include <algorithm>
 #include <cstdlib>
 
-#include "cli/mpi_module.h"
 #include "common/module.h"
 
 namespace plateau::cli::mpi {
@@ -114,9 +115,8 @@ std::vector<std::int64_t> broadcast(const std::vector<std::int64_t>& from_root) 
 
 double wtime() { return MPI_Wtime(); }
 
-const MpiModule kTable = {&mpi_init,    &mpi_finalize, &mpi_abort,   &gather_floats, &gather_doubles,
-                          &gather_int64s, &send_floats, &recv_floats, &send_int64s,  &recv_int64s,
-                          &broadcast,   &wtime};
+const MpiModule kTable = {&mpi_init,    &mpi_finalize, &mpi_abort,   &gather_floats, &gather_doubles, &gather_int64s,
+                          &send_floats, &recv_floats,  &send_int64s, &recv_int64s,   &broadcast,      &wtime};
 
 }  // namespace
 

@@ -208,12 +208,12 @@ int run_render(const RenderOptions& o) {
     // The render must fit in memory: checked before the build when the scheme is named, after it
     // when render.scheme = auto:TOL chooses from the built scene.
     auto check_render_memory = [&](const spectral::Scheme& scheme) {
-        limits::check_memory(
-            render::render_memory_bytes(s.camera.width, s.camera.height, s.render, scheme.node_count(),
-                                        distributed && mpi::is_root()),
-            "the render (" + std::to_string(s.camera.width) + "x" + std::to_string(s.camera.height) +
-                (s.render.spectral ? ", " + std::to_string(scheme.node_count()) + " spectral channels" : std::string()) +
-                (s.render.aovs.empty() ? std::string() : ", AOVs") + ")");
+        limits::check_memory(render::render_memory_bytes(s.camera.width, s.camera.height, s.render, scheme.node_count(),
+                                                         distributed && mpi::is_root()),
+                             "the render (" + std::to_string(s.camera.width) + "x" + std::to_string(s.camera.height) +
+                                 (s.render.spectral ? ", " + std::to_string(scheme.node_count()) + " spectral channels"
+                                                    : std::string()) +
+                                 (s.render.aovs.empty() ? std::string() : ", AOVs") + ")");
     };
     if (!render::is_auto_scheme(s.scheme)) check_render_memory(*render::make_scene_scheme(s, s.scheme));
     OutputDirectory out_dir(mpi::is_root() ? o.out_dir : "");

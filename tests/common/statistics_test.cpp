@@ -34,7 +34,8 @@ TEST(Statistics, SelectingAPercentileEqualsSortingFirst) {
         std::sort(sorted.begin(), sorted.end());
         for (double q : {0.0, 0.5, 0.95, 0.99, 0.995, 1.0}) {
             std::vector<float> w = v;
-            EXPECT_EQ(select_percentile(std::span<float>(w), q), percentile_of_sorted(std::span<const float>(sorted), q))
+            EXPECT_EQ(select_percentile(std::span<float>(w), q),
+                      percentile_of_sorted(std::span<const float>(sorted), q))
                 << n << " " << q;
         }
     }

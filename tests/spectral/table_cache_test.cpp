@@ -96,8 +96,8 @@ TEST(TableCache, LongBuildSaysWhatItBuilds) {
         std::this_thread::sleep_for(std::chrono::milliseconds(1300));
         return std::make_shared<const int>(7);
     });
-    const auto fast = cached_table<int>("fast-test-table", "the fast test table",
-                                        [] { return std::make_shared<const int>(8); });
+    const auto fast =
+        cached_table<int>("fast-test-table", "the fast test table", [] { return std::make_shared<const int>(8); });
     const std::string err = testing::internal::GetCapturedStderr();
     EXPECT_EQ(*slow, 7);
     EXPECT_EQ(*fast, 8);
