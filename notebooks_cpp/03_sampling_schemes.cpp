@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
     doc("fourier", "all", 0.873);
     doc("fourier-table", "all", 4.1e-5);
     doc("lut", "all", 0.000154);
-    doc("adaptive:1", "all", 0.373);
+    doc("adaptive:1", "all", 0.357);  // the shipped designed sets among its candidates
     nb.expect_between("max dE00 of rgb2 below 5 um at 0 deg (expected ~25)",
                       by_name.at("rgb2")->dE00_R.angles.at(0).max, 22, 28);
     nb.expect_between("max dE00 of adaptive:1 (its bound: 1)", by_name.at("adaptive:1")->dE00_R.all.max, 0, 1);

@@ -16,7 +16,6 @@ plateau_add_test_suite(test_colour colour/cie_test.cpp colour/colorimetry_test.c
 plateau_add_test_suite(test_spectral spectral/scheme_test.cpp spectral/chart_test.cpp spectral/film_kernel_test.cpp
   spectral/schemes_more_test.cpp spectral/study_test.cpp spectral/table_cache_test.cpp
   spectral/designed_test.cpp)
-target_link_libraries(test_spectral PRIVATE TBB::tbb)  # designed_test limits the threads (tbb::global_control)
 plateau_add_test_suite(test_io io/image_io_test.cpp io/ocio_test.cpp io/atomic_file_test.cpp)
 plateau_add_test_suite(test_vertex_colours render/vertex_colours_test.cpp)
 plateau_add_test_suite(test_render render/environment_test.cpp render/ray_tracer_test.cpp render/renderer_test.cpp render/animation_test.cpp

@@ -10,8 +10,8 @@ struct ThreadLimit::Impl {
 
 ThreadLimit::ThreadLimit(long threads) {
     if (threads > 0)
-        m_impl.reset(new Impl{tbb::global_control(tbb::global_control::max_allowed_parallelism,
-                                                   static_cast<size_t>(threads))});
+        m_impl.reset(
+            new Impl{tbb::global_control(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads))});
 }
 
 ThreadLimit::~ThreadLimit() = default;

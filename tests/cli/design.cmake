@@ -27,7 +27,7 @@ foreach(bad
     "missing_weights_z|missing_weights_z.json: weights.Z: missing \\(required\\)"
     "missing_observer|missing_observer.json: design.observer: missing \\(required\\)"
     "node_outside|node_outside.json: nodes_nm\\[0\\]: 360 nm is outside \\[380, 780\\] nm"
-    "weight_overflow|weight_overflow.json: invalid JSON: .*number overflow"
+    "weight_overflow|weight_overflow.json:[0-9]+:[0-9]+: invalid JSON: number overflow"
     "weight_null|weight_null.json: weights.X\\[2\\]: expected a number, got null"
     "weights_not_white|weights_not_white.json: weights.X: the weights sum to .*not to the white")
   string(REPLACE "|" ";" parts "${bad}")

@@ -185,7 +185,7 @@ TEST(Designed, BadFilesGiveAClearError) {
         << err(edited(good, first, "779"));
     // Non-finite weights: JSON has no NaN/Inf literal, an overflowing number or a null.
     const std::string wx0 = "\"X\": [\n      " + format_shortest(set.weights[0].x);
-    EXPECT_NE(err(edited(good, wx0, "\"X\": [ 1e999")).find("f.json: invalid JSON"), std::string::npos)
+    EXPECT_NE(err(edited(good, wx0, "\"X\": [ 1e999")).find("invalid JSON: number overflow"), std::string::npos)
         << err(edited(good, wx0, "\"X\": [ 1e999"));
     EXPECT_NE(err(edited(good, wx0, "\"X\": [ NaN")).find("f.json:"), std::string::npos);
     EXPECT_NE(err(edited(good, wx0, "\"X\": [ null")).find("weights.X[0]: expected a number, got null"),
