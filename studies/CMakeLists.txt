@@ -36,7 +36,7 @@ if(PLATEAU_WITH_MPI)
   find_program(PLATEAU_MPIEXEC NAMES mpirun mpiexec)
 endif()
 message(STATUS "Plateau: MPI ${PLATEAU_WITH_MPI}")
-target_link_libraries(plateau_cli PUBLIC plateau::core plateau::viz CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb
+target_link_libraries(plateau_cli PUBLIC plateau::core plateau::viz CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE plateau_compile_options)
 
 add_executable(plateau cli/main.cpp)
