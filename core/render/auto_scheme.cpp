@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -94,6 +95,7 @@ SceneFilmRange probe_film_range(const CameraSettings& camera, const FilmScene& s
 }
 
 AutoChoice choose_scheme_for_range(const SceneFilmRange& range, double tol, const spectral::SchemeOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
     // Candidates by node count; at equal N: designed, wavenumber, uniform, gauss.
     struct Candidate {
         size_t nodes;
@@ -167,6 +169,8 @@ AutoChoice choose_scheme_for_range(const SceneFilmRange& range, double tol, cons
             why += " " + out.rejected[i].first + " " + fmt("%.3g", out.rejected[i].second) +
                    (i + 1 < out.rejected.size() ? "," : "");
     }
+    why += "; chosen in " + fmt("%.2g", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) +
+           " s";
     out.explanation = why;
     return out;
 }

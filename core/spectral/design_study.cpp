@@ -27,9 +27,6 @@ std::string fmt(const char* f, double v) {
     return b;
 }
 
-/// The q-percentile (q in percent) by the program's one definition (common/statistics.h).
-double percentile_of(std::vector<double> v, double q) { return select_percentile(std::span<double>(v), q / 100.0); }
-
 /// The N sequence of the fixed-family scan: every N to 64, every 2nd to 128, every 4th beyond.
 int next_n(int n) { return n < 64 ? n + 1 : n < 128 ? n + 2 : n + 4; }
 
@@ -56,7 +53,7 @@ DesignSpec design_spec_of(const DesignedSet& set) {
 
 // ---- the minimal-N curve ------------------------------------------------------------------
 
-CurveResult run_design_curve(const CurveConfig& c, const DesignProgress& progress) {
+CurveResult run_design_curve(const CurveConfig& c, const DesignProgress& progress, const CurveRangeDone& range_done) {
     const auto t0 = std::chrono::steady_clock::now();
     CurveResult res;
     res.config = c;
@@ -172,6 +169,8 @@ CurveResult run_design_curve(const CurveConfig& c, const DesignProgress& progres
                          (p.nodes > 0 ? std::to_string(p.nodes) : "(none)") + " (max " + fmt("%.3g", p.max_dE00) + ")");
             res.points.push_back(p);
         }
+        res.seconds = seconds_since(t0);
+        if (range_done) range_done(res);
     }
     res.seconds = seconds_since(t0);
     return res;
@@ -232,6 +231,8 @@ std::string curve_markdown(const CurveResult& r) {
     std::sort(targets.begin(), targets.end());
     for (double D : r.config.ranges_nm)
         for (double t : targets) {
+            if (std::none_of(r.points.begin(), r.points.end(), [&](const CurvePoint& p) { return p.range_nm == D; }))
+                continue;  // not measured (yet)
             out += "| 0–" + format_shortest(D) + " nm | " + format_shortest(t) + " |";
             int designed = -1, best = -1;
             for (const auto& m : methods)
@@ -362,9 +363,7 @@ ValidationResult validate_designed_set(const std::string& spec_text, double targ
         const StudyResult r = run_sampling_study(c);
         const std::string label = "stack of 4 films, polarisation " + to_string(pol);
         for (const auto& s : r.schemes) {
-            std::vector<double> e;
-            for (const auto& p : s.points) e.push_back(p.dE00_R);
-            res.rows.push_back({label, s.name, s.dE00_R.all.max, percentile_of(e, 99), s.dE00_R.all.max_at, 0.0});
+            res.rows.push_back({label, s.name, s.dE00_R.all.max, s.dE00_R.all.p99, s.dE00_R.all.max_at, 0.0});
         }
         note("  " + label + ": " + schemes.front() + " max " + fmt("%.3g", res.rows[res.rows.size() - 4].max_dE00));
     }
