@@ -2,6 +2,7 @@
 
 #include <OpenColorIO/OpenColorIO.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <mutex>
@@ -22,7 +23,34 @@ OCIO::BuiltinTransformRcPtr builtin(const char* style, OCIO::TransformDirection 
     return t;
 }
 
-OCIO::ConstConfigRcPtr build_config() {
+/// The look of a rendered image: exposure, then gamut compression, in linear Rec.709.
+OCIO::TransformRcPtr image_look_transform(const ImageLook& look) {
+    auto g = OCIO::GroupTransform::Create();
+    const double k = std::exp2(look.exposure_stops);
+    auto m = OCIO::MatrixTransform::Create();
+    const double mat[16] = {k, 0, 0, 0, 0, k, 0, 0, 0, 0, k, 0, 0, 0, 0, 1};
+    m->setMatrix(mat);
+    g->appendTransform(m);
+    if (look.gamut_compress) {
+        const GamutCompression gc;
+        const double p[7] = {gc.limit[0],     gc.limit[1],     gc.limit[2], gc.threshold[0],
+                             gc.threshold[1], gc.threshold[2], gc.power};
+        g->appendTransform(OCIO::FixedFunctionTransform::Create(OCIO::FIXED_FUNCTION_ACES_GAMUT_COMP_13, p, 7));
+    }
+    return g;
+}
+
+std::string look_description(const ImageLook& look) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "this image: exposure %+.4f stops (x%.6g)%s", look.exposure_stops,
+                  std::exp2(look.exposure_stops),
+                  look.gamut_compress ? ", then gamut compression into Rec.709 (ACES 1.3 algorithm in lin_rec709)"
+                                      : ", no gamut compression");
+    return buf;
+}
+
+/// The Plateau config; with `look`, the config of one rendered image (see ocio.h).
+OCIO::ConstConfigRcPtr build_config(const ImageLook* look = nullptr) {
     auto config = OCIO::Config::CreateRaw()->createEditableCopy();
     config->setMajorVersion(2);
     config->setMinorVersion(1);
@@ -57,6 +85,13 @@ OCIO::ConstConfigRcPtr build_config() {
     to_rec709->appendTransform(builtin("UTILITY - ACES-AP1_to_LINEAR-REC709_BFD"));
     add_scene(kLinearRec709, "Utility", "scene-linear Rec.709 / sRGB primaries, D65 white", nullptr, to_rec709);
     {
+        // OpenImageIO reads every OpenEXR file as colour space "Linear": the alias lets
+        // `oiiotool --ociodisplay` take Plateau's EXRs (lin_rec709) without from=.
+        auto cs = config->getColorSpace(kLinearRec709)->createEditableCopy();
+        cs->addAlias("Linear");
+        config->addColorSpace(cs);
+    }
+    {
         auto g = OCIO::GroupTransform::Create();
         g->appendTransform(to_rec709);
         auto curve = OCIO::ExponentWithLinearTransform::Create();
@@ -89,10 +124,31 @@ OCIO::ConstConfigRcPtr build_config() {
         vt->setTransform(builtin("UTILITY - ACES-AP0_to_CIE-XYZ-D65_BFD"), OCIO::VIEWTRANSFORM_DIR_FROM_REFERENCE);
         config->addViewTransform(vt);
     }
-    config->addDisplayView(kDisplaySRGB, kViewStandard, "Un-tone-mapped", "sRGB - Display", "", "", "");
+    {
+        // The ACES 1.0 output transform (RRT + ODT) for SDR video, 100 nit, Rec.709 limited: a
+        // filmic tone scale (mid grey 0.18 → 10 nit) whose highlights roll off towards white.
+        auto vt = OCIO::ViewTransform::Create(OCIO::REFERENCE_SPACE_SCENE);
+        vt->setName(kViewACES);
+        vt->setDescription("ACES 1.0 output transform, SDR video (RRT + ODT), to display XYZ D65");
+        vt->setTransform(builtin("ACES-OUTPUT - ACES2065-1_to_CIE-XYZ-D65 - SDR-VIDEO_1.0"),
+                         OCIO::VIEWTRANSFORM_DIR_FROM_REFERENCE);
+        config->addViewTransform(vt);
+    }
+    const char* looks = "";
+    if (look) {
+        auto l = OCIO::Look::Create();
+        l->setName(kImageLook);
+        l->setProcessSpace(kLinearRec709);
+        l->setDescription(look_description(*look).c_str());
+        l->setTransform(image_look_transform(*look));
+        config->addLook(l);
+        looks = kImageLook;
+    }
+    config->addDisplayView(kDisplaySRGB, kViewStandard, "Un-tone-mapped", "sRGB - Display", looks, "", "");
+    config->addDisplayView(kDisplaySRGB, kViewACES, kViewACES, "sRGB - Display", looks, "", "");
     config->addDisplayView(kDisplaySRGB, "Raw", "raw", "");
     config->setActiveDisplays(kDisplaySRGB);
-    config->setActiveViews("Standard, Raw");
+    config->setActiveViews((std::string(kViewStandard) + ", " + kViewACES + ", Raw").c_str());
 
     config->setRole(OCIO::ROLE_SCENE_LINEAR, kLinearRec709);
     config->setRole(OCIO::ROLE_DEFAULT, kLinearRec709);
@@ -109,8 +165,15 @@ OCIO::ConstConfigRcPtr build_config() {
 struct State {
     std::mutex mutex;
     OCIO::ConstConfigRcPtr config;
+    std::map<std::string, OCIO::ConstConfigRcPtr> image_configs;  // by look_key
     std::map<std::string, OCIO::ConstCPUProcessorRcPtr> processors;
 };
+
+std::string look_key(const ImageLook& look) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g|%d", look.exposure_stops, look.gamut_compress ? 1 : 0);
+    return buf;
+}
 
 State& state() {
     static State s;
@@ -126,6 +189,20 @@ OCIO::ConstConfigRcPtr config_locked(State& s) {
         }
     }
     return s.config;
+}
+
+OCIO::ConstConfigRcPtr image_config_locked(State& s, const ImageLook& look) {
+    const std::string key = look_key(look);
+    auto it = s.image_configs.find(key);
+    if (it != s.image_configs.end()) return it->second;
+    OCIO::ConstConfigRcPtr c;
+    try {
+        c = build_config(&look);
+    } catch (const OCIO::Exception& e) {
+        throw Error(std::string("OpenColorIO: cannot build the image config: ") + e.what());
+    }
+    if (s.image_configs.size() < 64) s.image_configs.emplace(key, c);
+    return c;
 }
 
 void apply_processor(const OCIO::ConstCPUProcessorRcPtr& cpu, std::span<float> rgb) {
@@ -209,6 +286,47 @@ void ocio_display(std::span<float> rgb, double exposure_stops, std::string_view 
             } catch (const OCIO::Exception& e) {
                 throw Error("OpenColorIO: display transform '" + std::string(display) + "/" + std::string(view) +
                             "' from '" + std::string(from) + "': " + e.what());
+            }
+            if (s.processors.size() < 256) s.processors.emplace(key, cpu);
+        }
+    }
+    apply_processor(cpu, rgb);
+}
+
+std::string ocio_image_config_text(const ImageLook& look) {
+    auto& s = state();
+    std::lock_guard lock(s.mutex);
+    std::ostringstream os;
+    image_config_locked(s, look)->serialize(os);
+    return os.str();
+}
+
+void write_ocio_image_config(const std::string& path, const ImageLook& look) {
+    write_text_file(path, ocio_image_config_text(look));
+}
+
+void ocio_display_image(std::span<float> rgb, const ImageLook& look, std::string_view view, std::string_view from) {
+    auto& s = state();
+    OCIO::ConstCPUProcessorRcPtr cpu;
+    {
+        std::lock_guard lock(s.mutex);
+        const std::string key = "img|" + look_key(look) + "|" + std::string(from) + "|" + std::string(view);
+        auto it = s.processors.find(key);
+        if (it != s.processors.end()) {
+            cpu = it->second;
+        } else {
+            try {
+                // Exactly what `oiiotool --ociodisplay sRGB VIEW` does with the written config:
+                // the display/view transform, whose view applies the look "plateau_image".
+                auto dv = OCIO::DisplayViewTransform::Create();
+                dv->setSrc(std::string(from).c_str());
+                dv->setDisplay(kDisplaySRGB);
+                dv->setView(std::string(view).c_str());
+                cpu = image_config_locked(s, look)->getProcessor(dv)->getOptimizedCPUProcessor(
+                    OCIO::OPTIMIZATION_DEFAULT);
+            } catch (const OCIO::Exception& e) {
+                throw Error("OpenColorIO: image display transform 'sRGB/" + std::string(view) + "' from '" +
+                            std::string(from) + "': " + e.what());
             }
             if (s.processors.size() < 256) s.processors.emplace(key, cpu);
         }

@@ -45,15 +45,23 @@ public:
 
     explicit Room(RoomSettings s) : m_s(std::move(s)) {
         if (m_s.windows.empty()) m_s.windows = RoomSettings::defaults().windows;
-        const auto d65 = colour::Illuminant::D65(), a = colour::Illuminant::A();
-        // The room's ambient light: half daylight, half lamp light (each normalised to Y = 1).
-        const auto d65n = tabulate_with_luminance([&](double l) { return d65(l); }, 1.0);
-        const auto an = tabulate_with_luminance([&](double l) { return a(l); }, 1.0);
-        const auto ambient = [&](double l) { return 0.5 * d65n(l) + 0.5 * an(l); };
+        const auto win = colour::Illuminant::parse(m_s.window_spectrum, "environment.window_spectrum");
+        const auto lamp = colour::Illuminant::parse(m_s.light_spectrum, "environment.light_spectrum");
+        // The light falling on walls, floor and ceiling: window and lamp light (each normalised
+        // to Y = 1) mixed in proportion to what each source emits, area × luminance.
+        const auto winn = tabulate_with_luminance([&](double l) { return win(l); }, 1.0);
+        const auto lampn = tabulate_with_luminance([&](double l) { return lamp(l); }, 1.0);
+        double window_flux = 0;
+        for (const auto& w : m_s.windows) window_flux += w.width * w.height * m_s.window_radiance;
+        const double lamp_flux =
+            m_s.light_grid_x * m_s.light_grid_z * m_s.light_size * m_s.light_size * m_s.light_radiance;
+        m_daylight_share = window_flux + lamp_flux > 0 ? window_flux / (window_flux + lamp_flux) : 0.5;
+        const auto ambient = [&](double l) { return m_daylight_share * winn(l) + (1 - m_daylight_share) * lampn(l); };
         m_emitters = {
-            {"window (daylight, D65)", tabulate_with_luminance([&](double l) { return d65(l); }, m_s.window_radiance)},
-            {"ceiling light (illuminant A)",
-             tabulate_with_luminance([&](double l) { return a(l); }, m_s.light_radiance)},
+            {"window (" + win.name() + ")",
+             tabulate_with_luminance([&](double l) { return win(l); }, m_s.window_radiance)},
+            {"ceiling light (" + lamp.name() + ")",
+             tabulate_with_luminance([&](double l) { return lamp(l); }, m_s.light_radiance)},
             {"wall (warm off-white)",
              tabulate_with_luminance([&](double l) { return (0.72 + 0.12 * smoothstep(450, 650, l)) * ambient(l); },
                                      m_s.wall_radiance)},
@@ -62,7 +70,7 @@ public:
                                      m_s.floor_radiance)},
             {"ceiling (white)",
              tabulate_with_luminance([&](double l) { return 0.85 * ambient(l); }, m_s.ceiling_radiance)},
-            {"window bars (dark)", tabulate_with_luminance(ambient, 0.03)},
+            {"window bars (dark)", tabulate_with_luminance(ambient, 0.25 * m_s.wall_radiance)},
         };
     }
 
@@ -113,9 +121,10 @@ public:
 
     std::string describe() const override {
         char buf[200];
-        std::snprintf(buf, sizeof buf, "room %gx%gx%g: %zu windows (D65, %g), %dx%d ceiling lights (A, %g)", m_s.size.x,
-                      m_s.size.y, m_s.size.z, m_s.windows.size(), m_s.window_radiance, m_s.light_grid_x,
-                      m_s.light_grid_z, m_s.light_radiance);
+        std::snprintf(buf, sizeof buf, "room %gx%gx%g: %zu windows (%s, %g), %dx%d ceiling lights (%s, %g), walls %g",
+                      m_s.size.x, m_s.size.y, m_s.size.z, m_s.windows.size(), m_s.window_spectrum.c_str(),
+                      m_s.window_radiance, m_s.light_grid_x, m_s.light_grid_z, m_s.light_spectrum.c_str(),
+                      m_s.light_radiance, m_s.wall_radiance);
         return buf;
     }
 
@@ -131,6 +140,7 @@ private:
     }
 
     RoomSettings m_s;
+    double m_daylight_share = 0.5;
 };
 
 class LatLong final : public Environment {
@@ -213,6 +223,9 @@ std::unique_ptr<Environment> make_room(const RoomSettings& settings) {
     for (double v : {settings.window_radiance, settings.light_radiance, settings.wall_radiance, settings.floor_radiance,
                      settings.ceiling_radiance})
         if (!(v >= 0) || !std::isfinite(v)) throw Error("environment: radiances must be finite and >= 0");
+    for (const auto& [text, what] : {std::pair{settings.window_spectrum, "environment.window_spectrum"},
+                                     std::pair{settings.light_spectrum, "environment.light_spectrum"}})
+        colour::Illuminant::parse(text, what);  // the error names the key and the value
     for (const auto& w : settings.windows) {
         if (w.wall != "back" && w.wall != "front" && w.wall != "left" && w.wall != "right")
             throw Error("environment.windows: wall '" + w.wall + "' is not one of back, front, left, right");

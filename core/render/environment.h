@@ -47,15 +47,24 @@ protected:
     std::vector<Emitter> m_emitters;
 };
 
-/// The paper's artificial room (an axis-aligned box around the cluster).
+/// The paper's artificial room (an axis-aligned box around the cluster), calibrated like a real
+/// daylit interior (docs/render.md, "The room"): the walls sit at mid grey, luminance 0.18, so the
+/// fixed exposure 0 shows them as a photographer exposes a room; the windows are 40 times as
+/// bright as the walls and the ceiling lights 20 times as bright as the ceiling around them — the
+/// largest ratios the IES Lighting Handbook recommends within the field of view (40:1) and
+/// between luminaires or windows and the surfaces next to them (20:1); measured daylit rooms reach
+/// 100:1 and more (window 5500 cd/m², wall beside it 40 cd/m²), which would leave no headroom for
+/// the films' transparency in front of the windows.
 struct RoomSettings {
     Imath::V3d center{0, 1, 0};
-    Imath::V3d size{12, 8, 12};      ///< box extents (x, y, z)
-    double window_radiance = 6.0;    ///< daylight (D65) seen through the windows
-    double light_radiance = 8.0;     ///< ceiling lights (illuminant A)
-    double wall_radiance = 0.09;     ///< walls (a warm off-white lit by the room)
-    double floor_radiance = 0.045;   ///< floor (darker, brownish)
-    double ceiling_radiance = 0.14;  ///< ceiling between the lights
+    Imath::V3d size{12, 8, 12};                ///< box extents (x, y, z)
+    double window_radiance = 40 * 0.18;        ///< daylight seen through the windows (luminance)
+    double light_radiance = 20 * 0.27;         ///< ceiling lights (luminance)
+    double wall_radiance = 0.18;               ///< walls (a warm off-white lit by the room): mid grey
+    double floor_radiance = 0.09;              ///< floor (darker, brownish)
+    double ceiling_radiance = 0.27;            ///< ceiling between the lights
+    std::string window_spectrum = "D65";       ///< what the windows emit: D65, A, E or blackbody:K
+    std::string light_spectrum = "A";          ///< what the ceiling lights emit
     int light_grid_x = 3, light_grid_z = 3;
     double light_size = 1.8;  ///< side of each square ceiling light
     struct Window {

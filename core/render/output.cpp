@@ -55,23 +55,43 @@ io::FloatImage render_exr_image(const RenderResult& r, const std::string& colors
 }
 
 double auto_exposure_stops(const RenderResult& r) {
-    std::vector<float> y;
-    y.reserve(r.xyz.size() / 3);
-    for (size_t i = 1; i < r.xyz.size(); i += 3) y.push_back(r.xyz[i]);
-    if (y.empty()) return 0;
-    const size_t k = size_t(0.99 * double(y.size() - 1));
-    std::nth_element(y.begin(), y.begin() + long(k), y.end());
-    return y[k] > 1e-6 ? std::log2(0.8 / y[k]) : 0.0;
+    // δ keeps black pixels from sending the mean to −∞ (Reinhard et al. 2002, eq. 1).
+    constexpr double delta = 1e-4;
+    double sum = 0;
+    size_t n = 0;
+    for (size_t i = 1; i < r.xyz.size(); i += 3) {
+        const double y = std::max(0.0f, r.xyz[i]);
+        if (!std::isfinite(y)) continue;
+        sum += std::log(delta + y);
+        ++n;
+    }
+    if (n == 0) return 0;
+    const double mean = std::exp(sum / double(n));
+    return mean > 1e-6 ? std::log2(0.18 / mean) : 0.0;
+}
+
+std::string ocio_view_name(const std::string& view) {
+    if (view == "aces") return io::kViewACES;
+    if (view == "standard") return io::kViewStandard;
+    throw Error("output.view: '" + view + "': expected \"aces\" or \"standard\"");
+}
+
+io::ImageLook display_look(const RenderResult& r, const OutputSettings& o) {
+    io::ImageLook look;
+    look.exposure_stops = o.exposure_auto ? auto_exposure_stops(r) : o.exposure_stops;
+    look.gamut_compress = o.gamut_compress;
+    return look;
 }
 
 double write_render_outputs(const RenderResult& r, const OutputSettings& o,
                             const std::vector<io::ImageAttribute>& metadata) {
-    double exposure = o.exposure_stops;
+    const io::ImageLook look = display_look(r, o);
+    const double exposure = look.exposure_stops;
+    const std::string view = ocio_view_name(o.view);
     if (!o.exr.empty()) io::write_exr(o.exr, render_exr_image(r, o.colorspace, metadata), o.compression);
     if (!o.png.empty()) {
-        if (o.exposure_auto) exposure = auto_exposure_stops(r);
         std::vector<float> rgb = render_rgb(r, io::kLinearRec709);
-        io::ocio_display(rgb, exposure);
+        io::ocio_display_image(rgb, look, view);
         std::vector<std::uint8_t> px(rgb.size());
         for (size_t i = 0; i < rgb.size(); ++i)
             px[i] = static_cast<std::uint8_t>(std::lround(std::clamp(rgb[i], 0.0f, 1.0f) * 255.0f));
@@ -79,9 +99,11 @@ double write_render_outputs(const RenderResult& r, const OutputSettings& o,
         char buf[64];
         std::snprintf(buf, sizeof buf, "%+.3f", exposure);
         attrs.push_back({"plateau:exposure_stops", std::string(buf)});
+        attrs.push_back({"plateau:view", "sRGB / " + view});
+        attrs.push_back({"plateau:gamut_compression", std::string(o.gamut_compress ? "on" : "off")});
         io::write_png(o.png, r.width, r.height, 3, px, attrs);
     }
-    if (!o.ocio.empty()) io::write_ocio_config(o.ocio);
+    if (!o.ocio.empty()) io::write_ocio_image_config(o.ocio, look);
     return exposure;
 }
 

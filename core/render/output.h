@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/image_io.h"
+#include "io/ocio.h"
 #include "render/renderer.h"
 
 namespace plateau::render {
@@ -16,9 +17,14 @@ struct OutputSettings {
     std::string exr, png, ocio;             ///< paths ("" = not written)
     std::string colorspace = "lin_rec709";  ///< or "ACEScg"
     std::string compression = "zip";        ///< EXR compression as OIIO names it (zip, zips, piz, dwaa, none)
-    double exposure_stops = 0;              ///< PNG exposure
-    bool exposure_auto = false;             ///< PNG: map the 99th percentile of luminance to 0.8
+    double exposure_stops = 0;              ///< PNG exposure (the fixed default: 0)
+    bool exposure_auto = false;             ///< PNG: meter the image (auto_exposure_stops) instead
+    std::string view = "aces";              ///< PNG view: "aces" (ACES 1.0 SDR video) or "standard"
+    bool gamut_compress = true;             ///< PNG: compress out-of-gamut colours into Rec.709
 };
+
+/// The OCIO view name of OutputSettings::view ("aces" → "ACES 1.0 - SDR Video", "standard" → "Standard").
+std::string ocio_view_name(const std::string& view);
 
 /// Converts the render's XYZ to the working colour space through OCIO; 3 floats per pixel.
 std::vector<float> render_rgb(const RenderResult& r, const std::string& colorspace);
@@ -28,8 +34,14 @@ std::vector<float> render_rgb(const RenderResult& r, const std::string& colorspa
 io::FloatImage render_exr_image(const RenderResult& r, const std::string& colorspace,
                                 const std::vector<io::ImageAttribute>& metadata);
 
-/// The exposure (stops) that auto-exposure would choose.
+/// The exposure (stops) that auto-exposure chooses: an averaging light meter — the log-average
+/// (geometric mean) luminance of the image is placed at 0.18, mid grey.
+/// Reference: Reinhard, Stark, Shirley & Ferwerda, "Photographic tone reproduction for digital
+/// images", SIGGRAPH 2002 (log-average luminance, key value 0.18).
 double auto_exposure_stops(const RenderResult& r);
+
+/// The look of the PNG of `r` (its exposure, auto-metered when asked, and gamut compression).
+io::ImageLook display_look(const RenderResult& r, const OutputSettings& o);
 
 /// Writes the requested files; returns the PNG exposure used.
 double write_render_outputs(const RenderResult& r, const OutputSettings& o,

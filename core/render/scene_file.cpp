@@ -108,6 +108,15 @@ void parse_room(JsonObject& o, RoomSettings& r) {
         o.fail("light_grid", "expected two integers in [0, 100]");
     r.light_grid_x = int(grid[0]), r.light_grid_z = int(grid[1]);
     r.light_size = o.get_number("light_size", r.light_size, 0, 1e6);
+    r.window_spectrum = o.get_string("window_spectrum", r.window_spectrum);
+    r.light_spectrum = o.get_string("light_spectrum", r.light_spectrum);
+    for (const auto& [key, text] : {std::pair{"window_spectrum", r.window_spectrum}, {"light_spectrum", r.light_spectrum}}) {
+        try {
+            colour::Illuminant::parse(text, "");
+        } catch (const Error& e) {
+            o.fail(key, std::string(e.what()).substr(2));  // "'X': unknown illuminant (expected ...)"
+        }
+    }
     for (double v : {r.size.x, r.size.y, r.size.z})
         if (!(v > 0)) o.fail("size", "every extent must be > 0");
     if (const nlohmann::json* w = o.get_raw("windows")) {
@@ -194,6 +203,8 @@ void parse_output(JsonObject o, SceneSettings& s) {
         } else
             o.fail("exposure", "expected \"auto\" or a number of stops, got " + e->dump());
     }
+    out.view = o.get_choice("view", out.view, {"aces", "standard"});
+    out.gamut_compress = o.get_bool("gamut_compression", out.gamut_compress);
     o.finish();
 }
 
@@ -206,7 +217,6 @@ SceneSettings parse_scene(const std::string& text, const std::string& filename, 
     SceneSettings s;
     s.source = filename;
     s.canonical_json = doc.dump();
-    s.output.exposure_auto = true;
     JsonObject root(doc, "", filename);
     s.name = root.get_string("name", fs::path(filename).stem().string());
     parse_camera(root.get_object("camera"), s.camera);

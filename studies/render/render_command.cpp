@@ -135,8 +135,9 @@ int run_render(const RenderOptions& o) {
         if (!s.output.exr.empty())
             std::printf("  wrote EXR %s (%s)\n", s.output.exr.c_str(), s.output.colorspace.c_str());
         if (!s.output.png.empty())
-            std::printf("  wrote PNG %s (OCIO sRGB display, exposure %+.2f stops%s)\n", s.output.png.c_str(), exposure,
-                        s.output.exposure_auto ? ", auto" : "");
+            std::printf("  wrote PNG %s (OCIO sRGB / %s, exposure %+.2f stops%s%s)\n", s.output.png.c_str(),
+                        render::ocio_view_name(s.output.view).c_str(), exposure,
+                        s.output.exposure_auto ? ", auto" : "", s.output.gamut_compress ? ", gamut compressed" : "");
         if (!s.output.ocio.empty()) std::printf("  wrote OCIO config %s\n", s.output.ocio.c_str());
         return 0;
     }
@@ -153,7 +154,25 @@ int run_render(const RenderOptions& o) {
         }
     }
     todo = mpi::broadcast(todo);
-    if (!s.output.ocio.empty() && mpi::is_root()) io::write_ocio_config(s.output.ocio);
+    // One exposure for every frame, so a sequence does not flicker: the fixed exposure, or with
+    // "auto" the meter reading of frame 1 (rendered at a quarter of the size, 1 sample per pixel).
+    if (s.output.exposure_auto && mpi::is_root()) {
+        render::CameraSettings meter = s.camera;
+        meter.width = std::max(1, meter.width / 4);
+        meter.height = std::max(1, meter.height / 4);
+        render::RenderSettings mrs = s.render;
+        mrs.progress = false;
+        mrs.aovs.clear();
+        mrs.spectral = false;
+        mrs.samples_per_pixel = 1;
+        s.output.exposure_stops =
+            render::auto_exposure_stops(render::render_image(meter, built.scene(), *scheme, mrs));
+        std::printf("  auto exposure metered on frame 1: %+.2f stops, used for every frame\n",
+                    s.output.exposure_stops);
+    }
+    s.output.exposure_auto = false;
+    if (!s.output.ocio.empty() && mpi::is_root())
+        io::write_ocio_image_config(s.output.ocio, {s.output.exposure_stops, s.output.gamut_compress});
     const int K = mpi::active() ? mpi::size() : 1, me = mpi::active() ? mpi::rank() : 0;
     if (mpi::is_root())
         std::printf(
