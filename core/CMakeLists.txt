@@ -50,6 +50,7 @@ add_library(plateau_core STATIC
   io/display_colour.cpp
   render/environment.cpp
   render/camera.cpp
+  render/stereo.cpp
   render/progress.cpp
   render/ray_tracer.cpp
   render/renderer.cpp

@@ -18,10 +18,12 @@ PinholeCamera::PinholeCamera(const CameraSettings& s) : m_origin(s.position), m_
     m_up = m_right.cross(m_forward);
     m_tan_half = std::tan(0.5 * s.fov_deg * std::numbers::pi / 180.0);
     m_aspect = double(s.width) / double(s.height);
+    m_origin = s.position + m_right * s.eye_offset;
+    m_shift = s.sensor_shift;
 }
 
 Imath::V3d PinholeCamera::direction(double px, double py) const {
-    const double sx = (2.0 * px / m_width - 1.0) * m_tan_half * m_aspect;
+    const double sx = (2.0 * px / m_width - 1.0) * m_tan_half * m_aspect + m_shift;
     const double sy = (1.0 - 2.0 * py / m_height) * m_tan_half;
     return (m_forward + m_right * sx + m_up * sy).normalized();
 }

@@ -57,14 +57,14 @@ protected:
 /// the films' transparency in front of the windows.
 struct RoomSettings {
     Imath::V3d center{0, 1, 0};
-    Imath::V3d size{12, 8, 12};                ///< box extents (x, y, z)
-    double window_radiance = 40 * 0.18;        ///< daylight seen through the windows (luminance)
-    double light_radiance = 20 * 0.27;         ///< ceiling lights (luminance)
-    double wall_radiance = 0.18;               ///< walls (a warm off-white lit by the room): mid grey
-    double floor_radiance = 0.09;              ///< floor (darker, brownish)
-    double ceiling_radiance = 0.27;            ///< ceiling between the lights
-    std::string window_spectrum = "D65";       ///< what the windows emit: D65, A, E or blackbody:K
-    std::string light_spectrum = "A";          ///< what the ceiling lights emit
+    Imath::V3d size{12, 8, 12};           ///< box extents (x, y, z)
+    double window_radiance = 40 * 0.18;   ///< daylight seen through the windows (luminance)
+    double light_radiance = 20 * 0.27;    ///< ceiling lights (luminance)
+    double wall_radiance = 0.18;          ///< walls (a warm off-white lit by the room): mid grey
+    double floor_radiance = 0.09;         ///< floor (darker, brownish)
+    double ceiling_radiance = 0.27;       ///< ceiling between the lights
+    std::string window_spectrum = "D65";  ///< what the windows emit: D65, A, E or blackbody:K
+    std::string light_spectrum = "A";     ///< what the ceiling lights emit
     int light_grid_x = 3, light_grid_z = 3;
     double light_size = 1.8;  ///< side of each square ceiling light
     struct Window {

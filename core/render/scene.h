@@ -16,6 +16,7 @@
 #include "render/environment.h"
 #include "render/output.h"
 #include "render/renderer.h"
+#include "render/stereo.h"
 #include "spectral/scheme.h"
 #include "thickness/thickness_field.h"
 
@@ -49,6 +50,7 @@ struct SceneSettings {
     std::string illuminant = "D65", observer = "1931";
     std::optional<double> incoherent_above_nm;
     RenderSettings render;
+    StereoSettings stereo;
     OutputSettings output;
     std::string canonical_json;  ///< the effective document (after overrides), for metadata
 };

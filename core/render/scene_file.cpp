@@ -110,7 +110,8 @@ void parse_room(JsonObject& o, RoomSettings& r) {
     r.light_size = o.get_number("light_size", r.light_size, 0, 1e6);
     r.window_spectrum = o.get_string("window_spectrum", r.window_spectrum);
     r.light_spectrum = o.get_string("light_spectrum", r.light_spectrum);
-    for (const auto& [key, text] : {std::pair{"window_spectrum", r.window_spectrum}, {"light_spectrum", r.light_spectrum}}) {
+    for (const auto& [key, text] :
+         {std::pair{"window_spectrum", r.window_spectrum}, {"light_spectrum", r.light_spectrum}}) {
         try {
             colour::Illuminant::parse(text, "");
         } catch (const Error& e) {
@@ -167,6 +168,10 @@ void parse_render(JsonObject o, SceneSettings& s) {
     r.seed = std::uint64_t(o.get_int("seed", long(r.seed), 0, (1L << 53)));
     r.max_hits = int(o.get_int("max_hits", r.max_hits, 1, 65536));
     r.progress = o.get_bool("progress", r.progress);
+    s.stereo.mode = o.get_choice("stereo", s.stereo.mode, {"off", "side-by-side", "anaglyph"});
+    if (o.has("eye_separation")) s.stereo.eye_separation = o.get_number("eye_separation", 0, 0, 1e6);
+    if (o.has("convergence_distance"))
+        s.stereo.convergence_distance = o.get_number("convergence_distance", 1, 0, 1e9, true);
     JsonObject sc = o.get_object("shortcuts");
     r.shortcuts.skip_misses = sc.get_bool("skip_misses", r.shortcuts.skip_misses);
     r.shortcuts.early_termination = sc.get_bool("early_termination", r.shortcuts.early_termination);
@@ -232,6 +237,11 @@ SceneSettings parse_scene(const std::string& text, const std::string& filename, 
     parse_render(root.get_object("render"), s);
     parse_output(root.get_object("output"), s);
     root.finish();
+    if (s.stereo.mode == "anaglyph" && s.render.spectral)
+        throw Error(filename + ": render.stereo: an anaglyph has no spectral channels (set output.spectral to false)");
+    if (s.stereo.on()) {
+        eye_separation(s.camera, s.stereo);  // validate now: the camera's look_at must differ from its position
+    }
     // Validate the scheme now, so a bad scheme fails before anything is built.
     make_scene_scheme(s, s.scheme);
     return s;

@@ -118,7 +118,19 @@ int run_render(const RenderOptions& o) {
 
     if (o.frames == 0) {
         DistributedStats ds;
-        const render::RenderResult r = render_distributed(s.camera, built.scene(), *scheme, s.render, &ds);
+        render::RenderResult r;
+        if (s.stereo.on()) {
+            DistributedStats dr;
+            const auto left = render_distributed(render::eye_camera(s.camera, s.stereo, render::Eye::Left),
+                                                 built.scene(), *scheme, s.render, &ds);
+            const auto right = render_distributed(render::eye_camera(s.camera, s.stereo, render::Eye::Right),
+                                                  built.scene(), *scheme, s.render, &dr);
+            ds.gather_s += dr.gather_s, ds.bytes += dr.bytes, ds.wall_s += dr.wall_s;
+            if (!mpi::is_root()) return 0;
+            r = render::combine_stereo(left, right, s.stereo.mode);
+        } else {
+            r = render_distributed(s.camera, built.scene(), *scheme, s.render, &ds);
+        }
         if (!mpi::is_root()) return 0;
         const auto t1 = std::chrono::steady_clock::now();
         const double exposure = render::write_render_outputs(r, s.output, render::render_metadata(s, r));
@@ -129,6 +141,10 @@ int run_render(const RenderOptions& o) {
         std::printf("  time: scene %.3f s, render %.3f s (%.2f Mrays/s, %lld film hits, %.2f per ray), write %.3f s\n",
                     build_s, r.timings.render_s, r.timings.rays / r.timings.render_s * 1e-6, r.timings.film_hits,
                     double(r.timings.film_hits) / double(r.timings.rays), write_s);
+        if (s.stereo.on())
+            std::printf("  stereo %s: eye separation %g, convergence distance %g (off-axis, shifted sensor)\n",
+                        s.stereo.mode.c_str(), render::eye_separation(s.camera, s.stereo),
+                        render::convergence_distance(s.camera, s.stereo));
         if (mpi::active() && mpi::size() > 1)
             std::printf("  MPI: %d ranks, tiles split round-robin; gather %.3f s, %.1f MB from the other ranks\n",
                         mpi::size(), ds.gather_s, ds.bytes / 1e6);
@@ -136,8 +152,8 @@ int run_render(const RenderOptions& o) {
             std::printf("  wrote EXR %s (%s)\n", s.output.exr.c_str(), s.output.colorspace.c_str());
         if (!s.output.png.empty())
             std::printf("  wrote PNG %s (OCIO sRGB / %s, exposure %+.2f stops%s%s)\n", s.output.png.c_str(),
-                        render::ocio_view_name(s.output.view).c_str(), exposure,
-                        s.output.exposure_auto ? ", auto" : "", s.output.gamut_compress ? ", gamut compressed" : "");
+                        render::ocio_view_name(s.output.view).c_str(), exposure, s.output.exposure_auto ? ", auto" : "",
+                        s.output.gamut_compress ? ", gamut compressed" : "");
         if (!s.output.ocio.empty()) std::printf("  wrote OCIO config %s\n", s.output.ocio.c_str());
         return 0;
     }
@@ -165,10 +181,8 @@ int run_render(const RenderOptions& o) {
         mrs.aovs.clear();
         mrs.spectral = false;
         mrs.samples_per_pixel = 1;
-        s.output.exposure_stops =
-            render::auto_exposure_stops(render::render_image(meter, built.scene(), *scheme, mrs));
-        std::printf("  auto exposure metered on frame 1: %+.2f stops, used for every frame\n",
-                    s.output.exposure_stops);
+        s.output.exposure_stops = render::auto_exposure_stops(render::render_image(meter, built.scene(), *scheme, mrs));
+        std::printf("  auto exposure metered on frame 1: %+.2f stops, used for every frame\n", s.output.exposure_stops);
     }
     s.output.exposure_auto = false;
     if (!s.output.ocio.empty() && mpi::is_root())
@@ -207,7 +221,15 @@ int run_render(const RenderOptions& o) {
             af.drift_per_frame = o.drift;
             af.reference = &built;
             const render::BuiltScene frame_scene = render::build_scene(s, af);
-            r = render::render_image(s.camera, frame_scene.scene(), *scheme, rs);
+            if (s.stereo.on())
+                r = render::combine_stereo(
+                    render::render_image(render::eye_camera(s.camera, s.stereo, render::Eye::Left), frame_scene.scene(),
+                                         *scheme, rs),
+                    render::render_image(render::eye_camera(s.camera, s.stereo, render::Eye::Right),
+                                         frame_scene.scene(), *scheme, rs),
+                    s.stereo.mode);
+            else
+                r = render::render_image(s.camera, frame_scene.scene(), *scheme, rs);
         }
         if (!mpi::is_root()) {
             if (mine < todo.size()) mpi::send_floats(pack_render(r), 0, 100);

@@ -36,6 +36,7 @@ endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/basics.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/display.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cluster.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/mpi.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/view.cmake)
