@@ -66,6 +66,7 @@ add_library(plateau_core STATIC
   geometry/sectors.cpp
   geometry/cluster.cpp
   geometry/polytope.cpp
+  geometry/planar_cluster.cpp
   geometry/bubbles.cpp
   geometry/mesh_cluster.cpp
   geometry/mesh_io.cpp

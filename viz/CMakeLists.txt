@@ -4,6 +4,7 @@ find_package(X11 REQUIRED)
 add_library(plateau_viz STATIC
   display.cpp
   figure.cpp
+  line_drawing.cpp
   vtp_writer.cpp
   viewer.cpp
   view_pipeline.cpp

@@ -21,8 +21,8 @@
 namespace plateau::render {
 
 struct StereoSettings {
-    std::string mode = "off";                   ///< off, side-by-side, anaglyph
-    std::optional<double> eye_separation;       ///< world units; default: convergence distance / 30
+    std::string mode = "off";                    ///< off, side-by-side, anaglyph
+    std::optional<double> eye_separation;        ///< world units; default: convergence distance / 30
     std::optional<double> convergence_distance;  ///< world units; default: |look_at − position|
     bool on() const { return mode != "off"; }
 };

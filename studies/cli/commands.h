@@ -16,6 +16,7 @@ void register_study(CLI::App& root, Action& chosen);         // studies/sampling
 void register_stress(CLI::App& root, Action& chosen);        // studies/stress
 void register_study_images(CLI::App& root, Action& chosen);  // studies/images (study images)
 void register_view(CLI::App& root, Action& chosen);          // studies/view
+void register_figures(CLI::App& root, Action& chosen);       // studies/figures
 
 /// The `study` parent subcommand: created on first call, returned as is afterwards, so every
 /// study (sampling, images, ...) adds itself as a child of the same `plateau study`.

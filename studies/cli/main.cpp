@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
     cli::register_cluster(app, chosen);
     cli::register_thickness(app, chosen);
     cli::register_view(app, chosen);
+    cli::register_figures(app, chosen);
 
     // An unknown first word is a mistyped subcommand: say so instead of "a subcommand is required".
     if (argc > 1 && argv[1][0] != '-') {

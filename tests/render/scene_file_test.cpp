@@ -54,8 +54,7 @@ TEST(SceneFile, RenderIlluminantIsTheSchemesWhiteAndTheRoomKeysAreItsLights) {
     EXPECT_NEAR(chromaticity_x(room->emitters()[0]), 0.3127, 2e-4);
     EXPECT_NEAR(chromaticity_x(room->emitters()[1]), 0.4476, 2e-4);
     // environment.window_spectrum / light_spectrum change what the sources emit.
-    const SceneSettings b =
-        parse(R"({"environment": {"window_spectrum": "A", "light_spectrum": "D65"}})");
+    const SceneSettings b = parse(R"({"environment": {"window_spectrum": "A", "light_spectrum": "D65"}})");
     EXPECT_EQ(b.illuminant, "D65");
     const auto room_b = make_room(b.room);
     EXPECT_NEAR(chromaticity_x(room_b->emitters()[0]), 0.4476, 2e-4);
@@ -77,8 +76,8 @@ TEST(SceneFile, RoomIsCalibratedAgainstItsWalls) {
 }
 
 TEST(SceneFile, StereoKeys) {
-    const SceneSettings s = parse(
-        R"({"render": {"stereo": "side-by-side", "eye_separation": 0.12, "convergence_distance": 3.0}})");
+    const SceneSettings s =
+        parse(R"({"render": {"stereo": "side-by-side", "eye_separation": 0.12, "convergence_distance": 3.0}})");
     EXPECT_EQ(s.stereo.mode, "side-by-side");
     EXPECT_EQ(*s.stereo.eye_separation, 0.12);
     EXPECT_EQ(*s.stereo.convergence_distance, 3.0);
