@@ -51,6 +51,7 @@ add_library(plateau_core STATIC
   render/environment.cpp
   render/camera.cpp
   render/stereo.cpp
+  render/pixel_samples.cpp
   render/progress.cpp
   render/ray_tracer.cpp
   render/renderer.cpp

@@ -17,7 +17,7 @@ plateau_add_test_suite(test_spectral spectral/scheme_test.cpp spectral/chart_tes
 plateau_add_test_suite(test_io io/image_io_test.cpp io/ocio_test.cpp)
 plateau_add_test_suite(test_vertex_colours render/vertex_colours_test.cpp)
 plateau_add_test_suite(test_render render/environment_test.cpp render/ray_tracer_test.cpp render/renderer_test.cpp render/animation_test.cpp
-  render/stereo_test.cpp render/scene_file_test.cpp)
+  render/stereo_test.cpp render/scene_file_test.cpp render/pixel_samples_test.cpp)
 plateau_add_test_suite(test_geometry geometry/polytope_test.cpp geometry/intersect_test.cpp geometry/bubbles_test.cpp
   geometry/mesh_test.cpp geometry/symmetry_test.cpp geometry/planar_cluster_test.cpp)
 plateau_add_test_suite(test_thickness thickness/thickness_field_test.cpp)

@@ -14,8 +14,7 @@ using Imath::V3d;
 Dodecahedron regular_dodecahedron() {
     Dodecahedron d;
     const double phi = std::numbers::phi, iphi = 1.0 / phi, s = 1.0 / std::sqrt(3.0);
-    for (int i = 0; i < 8; ++i)
-        d.vertices.push_back(V3d(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1) * s);
+    for (int i = 0; i < 8; ++i) d.vertices.push_back(V3d(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1) * s);
     for (int a : {-1, 1})
         for (int b : {-1, 1}) {
             d.vertices.push_back(V3d(0, a * iphi, b * phi) * s);

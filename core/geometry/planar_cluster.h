@@ -21,10 +21,10 @@
 namespace plateau::geometry {
 
 struct Dodecahedron {
-    std::vector<Imath::V3d> vertices;        ///< 20, on the unit sphere
-    std::vector<std::array<int, 2>> edges;   ///< 30
-    std::vector<std::array<int, 5>> faces;   ///< 12 pentagons, vertices in cyclic order
-    std::vector<Imath::V3d> face_centres;    ///< unit vectors through the face centres
+    std::vector<Imath::V3d> vertices;       ///< 20, on the unit sphere
+    std::vector<std::array<int, 2>> edges;  ///< 30
+    std::vector<std::array<int, 5>> faces;  ///< 12 pentagons, vertices in cyclic order
+    std::vector<Imath::V3d> face_centres;   ///< unit vectors through the face centres
 };
 
 /// The regular dodecahedron with circumradius 1: (±1, ±1, ±1), (0, ±1/φ, ±φ), (±1/φ, ±φ, 0),

@@ -49,12 +49,18 @@ viz::LineDrawing::Colour face_colour(int face, int pole_face) {
     const double h = std::fmod(k * 5.0 / 11.0, 1.0) * 6.0, s = 0.42, v = 0.93;
     const double f = h - std::floor(h), p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
     switch (int(h) % 6) {
-        case 0: return {v, t, p};
-        case 1: return {q, v, p};
-        case 2: return {p, v, t};
-        case 3: return {p, q, v};
-        case 4: return {t, p, v};
-        default: return {v, p, q};
+        case 0:
+            return {v, t, p};
+        case 1:
+            return {q, v, p};
+        case 2:
+            return {p, v, t};
+        case 3:
+            return {p, q, v};
+        case 4:
+            return {t, p, v};
+        default:
+            return {v, p, q};
     }
 }
 
@@ -261,7 +267,8 @@ int run_figures(const FiguresOptions& o) {
         const auto names = render::preset_names();
         const bool cluster = std::find(names.begin(), names.end(), "evolver-cluster") != names.end();
         figs.push_back(render_plate(
-            o, cluster ? "evolver-cluster" : "evolver", "fig1_evolver_cluster.png", "Fig. 1 — a Surface Evolver cluster",
+            o, cluster ? "evolver-cluster" : "evolver", "fig1_evolver_cluster.png",
+            "Fig. 1 — a Surface Evolver cluster",
             cluster ? "Fig. 1 (after). A few soap bubbles of unequal volume relaxed by the Surface Evolver: films "
                       "of constant mean curvature meeting three at a time at 120 degrees."
                     : "Fig. 1 (after). Two soap bubbles relaxed by the Surface Evolver (the equal double bubble): "
@@ -269,7 +276,8 @@ int run_figures(const FiguresOptions& o) {
     }
     if (!mpi::is_root()) return 0;
     std::string md = "# Figures of \"Visualization of soap bubble geometries\" (Almgren & Sullivan), by Plateau\n\n";
-    for (const auto& w : figs) md += "## " + w.title + "\n\n![" + w.title + "](" + w.file + ")\n\n" + w.caption + "\n\n";
+    for (const auto& w : figs)
+        md += "## " + w.title + "\n\n![" + w.title + "](" + w.file + ")\n\n" + w.caption + "\n\n";
     io::write_text_file((fs::path(o.out_dir) / "figures.md").string(), md);
     std::printf("  figures.md: the captions (%zu figures)\n", figs.size());
     return 0;
@@ -278,8 +286,9 @@ int run_figures(const FiguresOptions& o) {
 }  // namespace
 
 void register_figures(CLI::App& root, Action& chosen) {
-    auto* sub = root.add_subcommand("figures", "the paper's figures (Fig. 2a-c, the Color Plate, the hypercube plate, "
-                                               "an Evolver cluster) with captions, into one directory");
+    auto* sub = root.add_subcommand("figures",
+                                    "the paper's figures (Fig. 2a-c, the Color Plate, the hypercube plate, "
+                                    "an Evolver cluster) with captions, into one directory");
     auto o = std::make_shared<FiguresOptions>();
     sub->add_option("--out", o->out_dir, "directory for the pictures and figures.md (created if missing)")
         ->capture_default_str();
