@@ -33,12 +33,14 @@ add_library(plateau_core STATIC
   common/error.cpp
   common/parse.cpp
   common/json_reader.cpp
+  common/statistics.cpp
   optics/ior.cpp
   optics/stress.cpp
   colour/cie.cpp
   colour/colorimetry.cpp
   colour/delta_e.cpp
   spectral/film_kernel.cpp
+  spectral/film_stack.cpp
   spectral/path_schemes.cpp
   spectral/per_film_schemes.cpp
   spectral/adaptive.cpp
@@ -54,6 +56,7 @@ add_library(plateau_core STATIC
   render/pixel_samples.cpp
   render/progress.cpp
   render/ray_tracer.cpp
+  render/aov.cpp
   render/renderer.cpp
   render/output.cpp
   render/scene_file.cpp
