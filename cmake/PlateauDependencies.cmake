@@ -26,11 +26,14 @@ endif()
 
 find_package(Imath CONFIG REQUIRED)     # prints a harmless note about PyImath; not fatal
 find_package(OpenEXR CONFIG REQUIRED)
+find_package(PNG REQUIRED)            # PNG files are written through libpng (docs/design.md §8.1)
 find_package(TBB CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)  # imported target is plain `embree`
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt CONFIG REQUIRED)   # the node-set designer (core/spectral/designer.cpp)
+find_package(Eigen3 CONFIG REQUIRED)  # its small dense linear algebra
 
 # --- VTK: the front end (viz/) and every chart. vtk_module_autoinit is called per target in
 #     viz/CMakeLists.txt; without it vtkRenderWindow::New() returns the abstract class.

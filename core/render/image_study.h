@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/statistics.h"
+#include "io/ocio.h"
 #include "render/scene.h"
 
 namespace plateau::render {
@@ -32,7 +33,7 @@ struct ShortcutStudyEntry {
     double time_with_s = 0, time_without_s = 0;  ///< medians of the repeats
     double saved_s() const { return time_without_s - time_with_s; }
     /// Per-pixel ΔE00 that the shortcut adds: the image with it against the image without it.
-    ImageErrorStats dE00;
+    DeltaEStats dE00;
     size_t pixels_changed = 0;      ///< pixels whose XYZ differ in any bit
     double max_abs_dY = 0;          ///< largest |ΔY| of a pixel (environment units: D65 of scale 1 has Y = 1)
     long long terminated_rays = 0;  ///< rays stopped early with the shortcut on
@@ -63,6 +64,14 @@ std::vector<std::string> parse_shortcut_list(std::string_view text, std::string_
 
 /// Per-pixel ΔE00 between two renders at the given exposure (see above).
 std::vector<float> delta_e_map(const RenderResult& a, const RenderResult& b, double exposure_stops);
+
+/// Per-pixel ΔE00 between two renders as a viewer sees them: each shown through the image
+/// display of output.h (the exposure and gamut compression of `look`, then the sRGB display's
+/// `view`, unquantised), decoded from the sRGB curve (IEC 61966-2-1) to display-linear Rec.709,
+/// and compared in CIELAB against the display white. Highlights far above the scene's white are
+/// compared as the display rolls them off, not as the L* of a radiance 40 times white.
+std::vector<float> display_delta_e_map(const RenderResult& a, const RenderResult& b, const io::ImageLook& look,
+                                       const std::string& ocio_view);
 
 /// A heat map of a ΔE00 map: 0 → black through the "inferno"-like ramp to `max_dE` → pale
 /// yellow; 8-bit RGB rows top to bottom.

@@ -88,6 +88,8 @@ double write_render_outputs(const RenderResult& r, const OutputSettings& o,
     const io::ImageLook look = display_look(r, o);
     const double exposure = look.exposure_stops;
     const std::string view = ocio_view_name(o.view);
+    // The EXR, the PNG and the OCIO config appear together or not at all.
+    io::OutputGroup group;
     if (!o.exr.empty()) io::write_exr(o.exr, render_exr_image(r, o.colorspace, metadata), o.compression);
     if (!o.png.empty()) {
         std::vector<float> rgb = render_rgb(r, io::kLinearRec709);
@@ -104,7 +106,17 @@ double write_render_outputs(const RenderResult& r, const OutputSettings& o,
         io::write_png(o.png, r.width, r.height, 3, px, attrs);
     }
     if (!o.ocio.empty()) io::write_ocio_image_config(o.ocio, look);
+    group.commit();
     return exposure;
+}
+
+double render_memory_bytes(int width, int height, const RenderSettings& rs, size_t spectral_nodes, bool gathered) {
+    const bool any_aov = !rs.aovs.empty() || !rs.shortcuts.skip_unused_aovs;
+    // The renderer keeps all seven AOV planes while rendering when any is asked for.
+    const double channels = 3.0 + (any_aov ? 7.0 : 0.0) + (rs.spectral ? double(spectral_nodes) : 0.0);
+    const double pixels = double(width) * double(height);
+    // Result + EXR image (+ the gather buffer), then RGB for the EXR, RGB and bytes for the PNG.
+    return pixels * sizeof(float) * (channels * (gathered ? 3.0 : 2.0) + 3.0 + 3.0 + 1.0);
 }
 
 }  // namespace plateau::render

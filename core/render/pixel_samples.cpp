@@ -61,8 +61,7 @@ double PixelFilter::eval(double x) const {
         case Kind::Mitchell: {
             constexpr double B = 1.0 / 3, C = 1.0 / 3;
             const double u = 2 * a / radius;  // the filter on [−2, 2]
-            if (u < 1)
-                return ((12 - 9 * B - 6 * C) * u * u * u + (-18 + 12 * B + 6 * C) * u * u + (6 - 2 * B)) / 6;
+            if (u < 1) return ((12 - 9 * B - 6 * C) * u * u * u + (-18 + 12 * B + 6 * C) * u * u + (6 - 2 * B)) / 6;
             return ((-B - 6 * C) * u * u * u + (6 * B + 30 * C) * u * u + (-12 * B - 48 * C) * u + (8 * B + 24 * C)) /
                    6;
         }
@@ -146,6 +145,27 @@ void sobol_owen_2d(std::uint64_t pixel_seed, std::uint32_t index, double& u, dou
     const std::uint32_t y = owen_scramble(sobol_dim1(i), std::uint32_t(splitmix64(h)));
     u = x * 0x1.0p-32;
     v = y * 0x1.0p-32;
+}
+
+namespace {
+void compressed_lab(const double xyz[3], double lab[3]) {
+    const double k = 1.0 / (1.0 + std::max(0.0, xyz[1]));
+    // D65 white (CIE 15:2004): Xn = 0.95047, Yn = 1, Zn = 1.08883.
+    const auto f = [](double t) { return t > 216.0 / 24389 ? std::cbrt(t) : (24389.0 / 27 * t + 16) / 116; };
+    const double fx = f(std::max(0.0, xyz[0]) * k / 0.95047), fy = f(std::max(0.0, xyz[1]) * k),
+                 fz = f(std::max(0.0, xyz[2]) * k / 1.08883);
+    lab[0] = 116 * fy - 16;
+    lab[1] = 500 * (fx - fy);
+    lab[2] = 200 * (fy - fz);
+}
+}  // namespace
+
+double display_difference(const double a[3], const double b[3]) {
+    double la[3], lb[3];
+    compressed_lab(a, la);
+    compressed_lab(b, lb);
+    return std::sqrt((la[0] - lb[0]) * (la[0] - lb[0]) + (la[1] - lb[1]) * (la[1] - lb[1]) +
+                     (la[2] - lb[2]) * (la[2] - lb[2]));
 }
 
 }  // namespace plateau::render

@@ -10,11 +10,11 @@
 // (t,m,s)-nets and (t,s)-sequences", 1995; Burley, "Practical hash-based Owen scrambling", JCGT
 // 9(4), 2020.
 //
-// Filter: each pixel value is Σ w_i f(x_i) L_i / Σ w_i f(x_i) over its samples x_i, drawn by
-// filter importance sampling — offsets distributed as |f| (separable, f(x, y) = f(x) f(y)) over
-// the filter's support, which reaches into the neighbouring pixels, with weights sign(f) — so
-// every pixel is computed from its own samples alone and the reconstruction is exactly the filter
-// in expectation.
+// Filter: each pixel value is (1/N) Σ w_i L(x_i) over its N samples x_i, drawn by filter
+// importance sampling — offsets distributed as |f| (separable, f(x, y) = f(x) f(y)) over the
+// filter's support, which reaches into the neighbouring pixels, with weights
+// w = sign(f) (∫|f| / ∫f)² (1 for filters without negative lobes) — so every pixel is computed
+// from its own samples alone and the reconstruction is exactly the filter in expectation.
 // Reference: Ernst, Stamminger & Greiner, "Filter importance sampling", IEEE Symposium on
 // Interactive Ray Tracing 2006; Pharr, Jakob & Humphreys, "Physically Based Rendering", 4th ed.,
 // §8.8 (FilterSampler).
@@ -59,15 +59,9 @@ private:
 /// The i-th point of pixel `pixel_seed`'s Owen-scrambled Sobol sequence in [0, 1)².
 void sobol_owen_2d(std::uint64_t pixel_seed, std::uint32_t index, double& u, double& v);
 
-/// How the renderer samples pixels.
-struct PixelSampling {
-    int spp = 4;  ///< samples per pixel (the first pass)
-    PixelFilter filter;
-    /// Adaptive refinement: a pixel whose first-pass samples — or whose colour and its
-    /// neighbours' — differ by more than `adaptive_threshold` in display lightness gets up to
-    /// `adaptive_spp` samples in all (0 = off).
-    int adaptive_spp = 0;
-    double adaptive_threshold = 0.02;
-};
+/// A colour difference for deciding where a pixel needs more samples: CIE 1976 ΔE*ab between
+/// XYZ colours compressed as XYZ/(1 + Y) (so highlights far above white differ as they look on
+/// a display that rolls them off), against the D65 white.
+double display_difference(const double a[3], const double b[3]);
 
 }  // namespace plateau::render

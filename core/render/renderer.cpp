@@ -43,11 +43,12 @@ std::uint64_t mix64(std::uint64_t z) { return splitmix64(z); }
 struct Scratch {
     std::unique_ptr<spectral::FilmStack> stack;  // this thread's accumulator
     std::vector<SurfaceHit> hits;
+    std::vector<float> spec;        // one sample's spectral radiance (weighted into the pixel's)
     double first_thickness_nm = 0;  // of hits.front(), for the thickness AOV
 };
 
 struct Counters {
-    std::atomic<long long> hits{0}, early{0};
+    std::atomic<long long> hits{0}, early{0}, rays{0};
 };
 
 /// How a render composes films: the scheme's accumulator lit by the environment's emitters,
@@ -105,7 +106,8 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
         if (!rs.shortcuts.skip_unused_aovs ||
             std::find(rs.aovs.begin(), rs.aovs.end(), evaluate_aov(a, {}).name) != rs.aovs.end())
             aovs.push_back(a);
-    if (rs.samples_per_pixel < 1) throw Error("render.samples_per_pixel must be >= 1");
+    if (rs.samples_per_pixel < 1) throw Error("render.spp must be >= 1");
+    if (rs.adaptive_spp < 0) throw Error("render.adaptive_spp must be >= 0");
     const PinholeCamera camera(cam_settings);
     const auto stack = make_render_stack(scheme, *scene.environment, rs);
     const std::span<const double> spectral_nodes = stack->spectral_nodes_nm();
@@ -132,65 +134,178 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     const TileGrid grid(res.width, res.height);
     const long ntiles = grid.count();
     if (rs.tile_ranks < 1 || rs.tile_rank < 0 || rs.tile_rank >= rs.tile_ranks) throw Error("render: bad tile rank");
-    Progress progress("render " + scheme.name(), (ntiles + rs.tile_ranks - 1 - rs.tile_rank) / rs.tile_ranks,
-                      rs.progress);
+    // Anti-aliasing: every pixel's samples are a pure function of (seed, pixel, index), drawn
+    // through the reconstruction filter (render/pixel_samples.h); a first pass of
+    // samples_per_pixel samples everywhere, then, where the pixel's own samples or its first-pass
+    // colour and a neighbour's differ, more samples up to adaptive_spp. The decisions depend only
+    // on first-pass values, so the image is the same for any thread count and any MPI ranks.
+    const int n0 = rs.samples_per_pixel;
+    const bool adaptive = rs.adaptive_spp > n0;
+    const bool centre_only = n0 == 1 && !adaptive;
+    Progress progress("render " + scheme.name(),
+                      (ntiles + rs.tile_ranks - 1 - rs.tile_rank) / rs.tile_ranks * (adaptive ? 2 : 1), rs.progress);
     Counters counters;
     tbb::enumerable_thread_specific<Scratch> scratch;
     const auto t1 = std::chrono::steady_clock::now();
     res.timings.setup_s = std::chrono::duration<double>(t1 - t0).count();
 
-    const auto body = [&](const tbb::blocked_range<long>& range) {
+    const FilterSampler filter(rs.filter);
+    // Filter importance sampling: offsets drawn as |f| carry weight sign(f) · ∫|f| / ∫f per
+    // dimension, and a pixel is the plain mean of its weighted samples (an unbiased estimate of
+    // the filtered image, finite even when negative lobes cancel a few samples' weights).
+    double lobe_ratio = 1;
+    {
+        double abs_sum = 0, sum = 0;
+        const int n = 4096;
+        for (int i = 0; i < n; ++i) {
+            const double v = rs.filter.eval(-rs.filter.radius + (i + 0.5) * 2 * rs.filter.radius / n);
+            abs_sum += std::abs(v), sum += v;
+        }
+        if (sum > 0) lobe_ratio = abs_sum / sum;
+    }
+    const double weight_scale = lobe_ratio * lobe_ratio;
+    struct Acc {
+        colour::XYZ xyz{0, 0, 0};
+        double w = 0;      // samples taken
+        float spread = 0;  // largest display_difference of a sample from the first sample
+    };
+    // Samples [first, first + count) of pixel p into `acc` (and, weighted, into `spec`); the
+    // first-hit AOVs from sample 0 when `aov`.
+    const auto sample_pixel = [&](Scratch& s, size_t p, int first, int count, Acc& acc, float* spec, bool aov) {
+        const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
+        const std::uint64_t pixel_seed = mix64(rs.seed ^ mix64(p * 0x10001ull + 0x5bd1e995ull));
+        double first_xyz[3] = {0, 0, 0};
+        counters.rays.fetch_add(count, std::memory_order_relaxed);
+        for (int smp = first; smp < first + count; ++smp) {
+            const std::uint64_t h = mix64(rs.seed ^ mix64(p * 0x10001ull + std::uint64_t(smp)));
+            double jx = 0.5, jy = 0.5, w = 1;
+            if (!centre_only) {
+                double u, v, sx, sy;
+                sobol_owen_2d(pixel_seed, std::uint32_t(smp), u, v);
+                jx += filter.offset(u, sx);
+                jy += filter.offset(v, sy);
+                w = sx * sy * weight_scale;
+            }
+            const V3d d = camera.direction(x + jx, y + jy);
+            scene.tracer->all_hits(camera.origin(), d, 1e-9, std::numeric_limits<double>::infinity(), s.hits);
+            if (int(s.hits.size()) > rs.max_hits) s.hits.resize(size_t(rs.max_hits));
+            colour::XYZ out(0, 0, 0);
+            // The same path for a pixel whether or not its spectrum is kept here (a neighbour
+            // re-rendered for the adaptive decision), so the decision never depends on the rank.
+            if (s.hits.empty() && rs.shortcuts.skip_misses && !rs.spectral) {
+                s.stack->add_unfiltered(scene.environment->lookup(camera.origin(), d), out);
+            } else {
+                float* sp = nullptr;
+                if (spec) {
+                    s.spec.assign(N, 0.0f);
+                    sp = s.spec.data();
+                }
+                trace(scene, s, camera.origin(), d, h, out, sp, counters);
+                if (spec)
+                    for (size_t k = 0; k < N; ++k) spec[k] += float(w) * s.spec[k];
+            }
+            if (aov && smp == 0 && !aovs.empty()) {
+                FirstHit fh;
+                fh.hits = int(s.hits.size());
+                if (!s.hits.empty()) {
+                    const SurfaceHit& f = s.hits.front();
+                    fh.any = true;
+                    fh.depth = f.t;
+                    fh.film = f.film;
+                    fh.normal = f.normal;
+                    // trace() evaluated the first film's thickness already: no second noise lookup.
+                    fh.thickness_nm = s.first_thickness_nm;
+                }
+                size_t plane = 0;
+                for (Aov a : aovs) {
+                    const AovValues v = evaluate_aov(a, fh);
+                    for (int c = 0; c < v.channels; ++c) res.aovs[plane++].second[p] = v.value[size_t(c)];
+                }
+            }
+            for (int c = 0; c < 3; ++c) acc.xyz[c] += w * out[c];
+            acc.w += 1;
+            const double o3[3] = {out[0], out[1], out[2]};
+            if (smp == first)
+                for (int c = 0; c < 3; ++c) first_xyz[c] = o3[c];
+            else if (adaptive)
+                acc.spread = std::max(acc.spread, float(display_difference(o3, first_xyz)));
+        }
+    };
+    const auto mean_of = [](const Acc& a, double m[3]) {
+        for (int c = 0; c < 3; ++c) m[c] = a.w != 0 ? a.xyz[c] / a.w : 0.0;
+    };
+    const auto store = [&](size_t p, const Acc& acc, float* spec) {
+        double m[3];
+        mean_of(acc, m);
+        for (int c = 0; c < 3; ++c) res.xyz[3 * p + c] = float(m[c]);
+        if (spec)
+            for (size_t k = 0; k < N; ++k) spec[k] = float(spec[k] / acc.w);
+    };
+    std::vector<Acc> first_pass(adaptive ? npix : 0);
+    std::atomic<long long> refined{0};
+    const auto pass1 = [&](const tbb::blocked_range<long>& range) {
         Scratch& s = scratch.local();
         if (!s.stack) s.stack = stack->clone();
         for (long tile = range.begin(); tile != range.end(); ++tile) {
             if (tile % rs.tile_ranks != rs.tile_rank) continue;
             grid.for_each_pixel(tile, [&](size_t p) {
-                const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
-                colour::XYZ out(0, 0, 0);
+                Acc acc;
                 float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;
-                for (int smp = 0; smp < rs.samples_per_pixel; ++smp) {
-                    const std::uint64_t h = mix64(rs.seed ^ mix64(p * 0x10001ull + std::uint64_t(smp)));
-                    double jx = 0.5, jy = 0.5;
-                    if (rs.samples_per_pixel > 1) jx = uniform01(mix64(h + 1)), jy = uniform01(mix64(h + 2));
-                    const V3d d = camera.direction(x + jx, y + jy);
-                    scene.tracer->all_hits(camera.origin(), d, 1e-9, std::numeric_limits<double>::infinity(), s.hits);
-                    if (int(s.hits.size()) > rs.max_hits) s.hits.resize(size_t(rs.max_hits));
-                    if (s.hits.empty() && rs.shortcuts.skip_misses && !spec)
-                        s.stack->add_unfiltered(scene.environment->lookup(camera.origin(), d), out);
-                    else
-                        trace(scene, s, camera.origin(), d, h, out, spec, counters);
-                    if (smp == 0 && !aovs.empty()) {
-                        FirstHit first;
-                        first.hits = int(s.hits.size());
-                        if (!s.hits.empty()) {
-                            const SurfaceHit& f = s.hits.front();
-                            first.any = true;
-                            first.depth = f.t;
-                            first.film = f.film;
-                            first.normal = f.normal;
-                            // trace() evaluated the first film's thickness already: no second noise lookup.
-                            first.thickness_nm = s.first_thickness_nm;
-                        }
-                        size_t plane = 0;
-                        for (Aov a : aovs) {
-                            const AovValues v = evaluate_aov(a, first);
-                            for (int c = 0; c < v.channels; ++c) res.aovs[plane++].second[p] = v.value[size_t(c)];
-                        }
+                sample_pixel(s, p, 0, n0, acc, spec, true);
+                if (adaptive)
+                    first_pass[p] = acc;
+                else
+                    store(p, acc, spec);
+            });
+            progress.advance();
+        }
+    };
+    const auto rendered_here = [&](size_t p) {
+        const long tx = long(p % size_t(res.width)) / kRenderTile, ty = long(p / size_t(res.width)) / kRenderTile;
+        return (ty * grid.tiles_x + tx) % rs.tile_ranks == rs.tile_rank;
+    };
+    const auto pass2 = [&](const tbb::blocked_range<long>& range) {
+        Scratch& s = scratch.local();
+        if (!s.stack) s.stack = stack->clone();
+        for (long tile = range.begin(); tile != range.end(); ++tile) {
+            if (tile % rs.tile_ranks != rs.tile_rank) continue;
+            grid.for_each_pixel(tile, [&](size_t p) {
+                Acc acc = first_pass[p];
+                bool refine = acc.spread > rs.adaptive_threshold;
+                if (!refine) {
+                    double m[3], mn[3];
+                    mean_of(acc, m);
+                    const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
+                    const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
+                    for (int k = 0; k < 4 && !refine; ++k) {
+                        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= res.width || ny[k] >= res.height) continue;
+                        const size_t q = size_t(ny[k]) * size_t(res.width) + size_t(nx[k]);
+                        Acc other;
+                        if (rendered_here(q))
+                            other = first_pass[q];
+                        else
+                            sample_pixel(s, q, 0, n0, other, nullptr, false);  // another rank's pixel
+                        mean_of(other, mn);
+                        refine = display_difference(m, mn) > rs.adaptive_threshold;
                     }
                 }
-                const double inv = 1.0 / rs.samples_per_pixel;
-                for (int c = 0; c < 3; ++c) res.xyz[3 * p + c] = float(out[c] * inv);
-                if (spec && rs.samples_per_pixel > 1)
-                    for (size_t k = 0; k < N; ++k) spec[k] *= float(inv);
+                float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;
+                if (refine) {
+                    sample_pixel(s, p, n0, rs.adaptive_spp - n0, acc, spec, false);
+                    refined.fetch_add(1, std::memory_order_relaxed);
+                }
+                store(p, acc, spec);
             });
             progress.advance();
         }
     };
     tbb::task_arena arena(rs.threads > 0 ? rs.threads : tbb::task_arena::automatic);
-    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), body); });
+    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass1); });
+    if (adaptive) arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass2); });
     progress.finish();
     res.timings.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    res.timings.rays = (long long)npix * rs.samples_per_pixel;
+    res.timings.refined_pixels = refined.load();
+    res.timings.rays = counters.rays.load();
     res.timings.film_hits = counters.hits.load();
     res.timings.terminated_early = counters.early.load();
 

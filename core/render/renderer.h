@@ -27,6 +27,7 @@
 
 #include "render/camera.h"
 #include "render/environment.h"
+#include "render/pixel_samples.h"
 #include "render/ray_tracer.h"
 #include "spectral/scheme.h"
 
@@ -54,7 +55,14 @@ const std::vector<ShortcutInfo>& shortcut_table();
 struct RenderSettings {
     bool polarisation_tracked = false;
     double throughput_cutoff = 1e-4;
-    int samples_per_pixel = 1;
+    /// Anti-aliasing (render/pixel_samples.h): samples per pixel of the first pass, the
+    /// reconstruction filter, and adaptive refinement up to `adaptive_spp` samples where the
+    /// pixel's samples or its neighbours differ by more than `adaptive_threshold`
+    /// (display_difference). One sample without refinement is the pixel centre (no anti-aliasing).
+    int samples_per_pixel = 4;
+    PixelFilter filter;
+    int adaptive_spp = 16;
+    double adaptive_threshold = 2.0;
     int threads = 0;  ///< 0 = all cores
     std::uint64_t seed = 1;
     int max_hits = 256;
@@ -98,6 +106,7 @@ struct FilmScene {
 struct RenderTimings {
     double setup_s = 0, render_s = 0;
     long long rays = 0, film_hits = 0, terminated_early = 0;
+    long long refined_pixels = 0;  ///< pixels that took the adaptive second pass
 };
 
 struct RenderResult {

@@ -44,6 +44,7 @@ RenderResult combine_stereo(const RenderResult& left, const RenderResult& right,
     out.timings.rays += right.timings.rays;
     out.timings.film_hits += right.timings.film_hits;
     out.timings.terminated_early += right.timings.terminated_early;
+    out.timings.refined_pixels += right.timings.refined_pixels;
     if (mode == "side-by-side") {
         out.width = 2 * left.width;
         out.height = left.height;

@@ -59,3 +59,15 @@ plateau_cli_test(render_stereo_bad_mode EXIT 2 STDERR "render.stereo: 'over-unde
   ARGS render --preset hypercube --size 48x27 --set render.stereo=over-under)
 plateau_cli_test(render_stereo_anaglyph_spectral EXIT 2 STDERR "an anaglyph has no spectral channels" NOT_EXISTS hypercube.png
   ARGS render --preset hypercube --size 48x27 --set render.stereo=anaglyph --set output.spectral=true)
+
+# Anti-aliasing keys and the study that measures them.
+plateau_cli_test(render_bad_filter EXIT 2 STDERR "render.filter: 'sinc': unknown filter" NOT_EXISTS hypercube.png
+  ARGS render --preset hypercube --size 48x27 --set render.filter=sinc)
+plateau_cli_test(render_spp_and_old_name EXIT 2 STDERR "render.samples_per_pixel: give render.spp or its older name" NOT_EXISTS hypercube.png
+  ARGS render --preset hypercube --size 48x27 --set render.spp=2 --set render.samples_per_pixel=2)
+plateau_cli_test(render_anti_aliasing_reported EXIT 0 STDOUT "anti-aliasing: blackman-harris:1.5 filter, 1 spp, up to 12 in [0-9]+ pixels"
+  EXISTS hypercube.png ARGS render --preset hypercube --size 48x27 --quiet)
+plateau_cli_test(study_aa_table EXIT 0 STDOUT "  4\\+16 +[0-9.]+ +[0-9.]+% +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+"
+  ARGS study aa --preset hypercube --size 64x36 --configs 1,4+16 --reference-spp 32 --tile-fraction 2)
+plateau_cli_test(study_aa_bad_config EXIT 2 STDERR "--configs: '8\\+4': the adaptive total must exceed the first pass"
+  ARGS study aa --preset hypercube --size 64x36 --configs 8+4)

@@ -31,8 +31,8 @@ TEST(PixelSamples, EveryPowerOfTwoPrefixIsAZeroMTwoNet) {
                 const int k = m - j;
                 std::set<std::pair<int, int>> boxes;
                 for (const auto& [u, v] : pts) boxes.insert({int(u * (1 << j)), int(v * (1 << k))});
-                EXPECT_EQ(int(boxes.size()), n) << "pixel " << pixel << ", 2^" << m << " points, boxes 2^-" << j
-                                                << " x 2^-" << k;
+                EXPECT_EQ(int(boxes.size()), n)
+                    << "pixel " << pixel << ", 2^" << m << " points, boxes 2^-" << j << " x 2^-" << k;
             }
         }
     }

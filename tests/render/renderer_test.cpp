@@ -156,6 +156,73 @@ TEST(Renderer, IsBitIdenticalForAnyThreadCount) {
     }
 }
 
+// Anti-aliasing (render/pixel_samples.h): the adaptive pass decides from first-pass values only,
+// so splitting the image into tiles across ranks renders every pixel the same.
+TEST(AntiAliasing, AdaptiveImageIsBitIdenticalForAnyTileSplit) {
+    Planes planes;
+    planes.z = {0, -0.5};
+    RayTracer tracer(&planes, nullptr);
+    HalfSky sky;
+    FilmScene scene{&tracer, &sky, [](int f, const V3d& p) { return 200 + 300 * f + 100 * std::sin(9 * p.x + p.y); }};
+    CameraSettings cam;
+    cam.position = V3d(0.3, -2, 0.4);  // the horizon (a hard edge of the sky) crosses the image
+    cam.look_at = V3d(0, 0, 0);
+    cam.up = V3d(0, 0, 1);
+    cam.fov_deg = 60;
+    cam.width = 50, cam.height = 37;
+    auto s = spectral::make_scheme("uniform8", {});
+    RenderSettings whole;  // the defaults: 4 samples, adaptive up to 16
+    ASSERT_GT(whole.adaptive_spp, whole.samples_per_pixel);
+    const auto a = render_image(cam, scene, *s, whole);
+    EXPECT_GT(a.timings.refined_pixels, 0);
+    EXPECT_LT(a.timings.refined_pixels, long(cam.width) * cam.height);
+    const TileGrid grid(cam.width, cam.height);
+    for (int rank = 0; rank < 3; ++rank) {
+        RenderSettings part = whole;
+        part.tile_rank = rank, part.tile_ranks = 3;
+        part.threads = 1 + rank % 2;
+        const auto b = render_image(cam, scene, *s, part);
+        for (long t = rank; t < grid.count(); t += 3)
+            grid.for_each_pixel(t, [&](size_t p) {
+                EXPECT_EQ(0, std::memcmp(&a.xyz[3 * p], &b.xyz[3 * p], 3 * sizeof(float))) << rank << " " << p;
+            });
+    }
+}
+
+// The sub-pixel samples converge: against a 256-sample reference with the same filter, the
+// default (4 samples, adaptive up to 16) is much closer than the pixel centres. A box filter
+// over a pixel is its average radiance (Pharr, Jakob & Humphreys, PBR 4th ed., §8.8), which
+// Owen-scrambled Sobol points integrate at O(N^-3/4) or better for a piecewise smooth image
+// with edges (Owen, "Scrambled net variance for integrals of smooth functions", Ann. Stat. 1997).
+TEST(AntiAliasing, DefaultSamplesConvergeTowardsTheManySampleReference) {
+    Planes planes;
+    planes.z = {0};
+    RayTracer tracer(&planes, nullptr);
+    HalfSky sky;
+    FilmScene scene{&tracer, &sky,
+                    [](int, const V3d& p) { return 300 + 250 * std::sin(40 * p.x) * std::cos(30 * p.y); }};
+    CameraSettings cam;
+    cam.position = V3d(0.2, -2, 0.5);
+    cam.look_at = V3d(0, 0, 0);
+    cam.up = V3d(0, 0, 1);
+    cam.fov_deg = 60;
+    cam.width = 48, cam.height = 32;
+    auto s = spectral::make_scheme("uniform8", {});
+    RenderSettings ref, centre, dflt;
+    ref.samples_per_pixel = 256, ref.adaptive_spp = 0;
+    centre.samples_per_pixel = 1, centre.adaptive_spp = 0;
+    ref.filter = centre.filter = dflt.filter = PixelFilter::parse("box", "test");
+    const auto r = render_image(cam, scene, *s, ref), c = render_image(cam, scene, *s, centre),
+               d = render_image(cam, scene, *s, dflt);
+    double err_c = 0, err_d = 0;
+    for (size_t i = 1; i < r.xyz.size(); i += 3) {
+        err_c += std::abs(double(c.xyz[i]) - r.xyz[i]);
+        err_d += std::abs(double(d.xyz[i]) - r.xyz[i]);
+    }
+    EXPECT_GT(err_c, 0);
+    EXPECT_LT(err_d, 0.35 * err_c) << err_d << " vs " << err_c;
+}
+
 TEST(Renderer, SkippingMissesChangesNothing) {
     Planes planes;
     planes.z = {0};
@@ -289,8 +356,11 @@ TEST(Shortcuts, SkippingMissesAgreesToFloatRoundingAndGivesStochasticSchemesThei
     }
     // hero4 draws its nodes from full's table with the weights of full, so the expected value of a
     // miss is full's integration: with the shortcut, misses are exactly full's misses.
+    // Pixel centres only (no anti-aliasing), so a pixel is a miss exactly when its centre ray is.
+    RenderSettings centres = on;
+    centres.samples_per_pixel = 1, centres.adaptive_spp = 0;
     auto full = spectral::make_scheme("full", {}), hero = spectral::make_scheme("hero4", {});
-    const auto f = render_image(cam, scene, *full, on), h = render_image(cam, scene, *hero, on);
+    const auto f = render_image(cam, scene, *full, centres), h = render_image(cam, scene, *hero, centres);
     size_t misses = 0;
     for (size_t p = 0; p < f.xyz.size() / 3; ++p) {
         const V3d d = PinholeCamera(cam).direction(double(p % 32) + 0.5, double(p / 32) + 0.5);

@@ -85,3 +85,20 @@ TEST(SceneFile, StereoKeys) {
     EXPECT_THROW(parse(R"({"render": {"stereo": "over-under"}})"), Error);
     EXPECT_THROW(parse(R"({"render": {"convergence_distance": 0}})"), Error);
 }
+
+TEST(SceneFile, AntiAliasingIsOnByDefaultAndTheOldSampleKeyStillWorks) {
+    for (const SceneSettings& s : {parse("{}"), load_preset("120cell", {}), load_preset("hypercube", {})}) {
+        EXPECT_EQ(s.render.samples_per_pixel, 1) << s.source;
+        EXPECT_EQ(s.render.adaptive_spp, 12) << s.source;
+        EXPECT_EQ(s.render.adaptive_threshold, 4.0) << s.source;
+        EXPECT_EQ(s.render.filter.name(), "blackman-harris:1.5") << s.source;
+    }
+    EXPECT_EQ(parse(R"({"render": {"spp": 9}})").render.samples_per_pixel, 9);
+    EXPECT_EQ(parse(R"({"render": {"samples_per_pixel": 2}})").render.samples_per_pixel, 2);
+    EXPECT_EQ(parse(R"({"render": {"filter": "mitchell"}})").render.filter.name(), "mitchell:2");
+    EXPECT_EQ(parse(R"({"render": {"filter": "box:0.5", "adaptive_spp": 0}})").render.adaptive_spp, 0);
+    EXPECT_THROW(parse(R"({"render": {"spp": 4, "samples_per_pixel": 4}})"), Error);
+    EXPECT_THROW(parse(R"({"render": {"spp": 0}})"), Error);
+    EXPECT_THROW(parse(R"({"render": {"filter": "sinc"}})"), Error);
+    EXPECT_THROW(parse(R"({"render": {"filter": "box:9"}})"), Error);
+}
