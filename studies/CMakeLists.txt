@@ -20,6 +20,7 @@ add_library(plateau_cli STATIC
   cluster/evolve_command.cpp
   thickness/thickness_command.cpp
   view/view_command.cpp
+  figures/figures_command.cpp
 )
 target_include_directories(plateau_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
