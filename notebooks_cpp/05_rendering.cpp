@@ -132,7 +132,10 @@ int main(int argc, char** argv) {
     const auto render_with = [&](const std::string& preset, const std::string& spec) {
         const auto& s = scenes[preset];
         const auto scheme = render::make_scene_scheme(s, spec);
-        Render r{render::render_image(s.camera, built.at(preset).scene(), *scheme, s.render), ""};
+        // Pixel centres (no anti-aliasing): a pixel "sees no film" exactly when its one ray does.
+        render::RenderSettings rs = s.render;
+        rs.samples_per_pixel = 1, rs.adaptive_spp = 0;
+        Render r{render::render_image(s.camera, built.at(preset).scene(), *scheme, rs), ""};
         r.png = nb.output_path("05_" + preset + "_" + spec + ".png");
         render::OutputSettings out = s.output;
         out.exr.clear();
