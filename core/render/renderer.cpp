@@ -171,11 +171,15 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     };
     // Samples [first, first + count) of pixel p into `acc` (and, weighted, into `spec`); the
     // first-hit AOVs from sample 0 when `aov`.
-    const auto sample_pixel = [&](Scratch& s, size_t p, int first, int count, Acc& acc, float* spec, bool aov) {
+    // `tally`: the counters the rays add to (a neighbour re-traced for another rank's decision
+    // counts nowhere, so the counters summed over ranks equal one process's).
+    Counters uncounted;
+    const auto sample_pixel = [&](Scratch& s, size_t p, int first, int count, Acc& acc, float* spec, bool aov,
+                                  Counters& tally) {
         const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
         const std::uint64_t pixel_seed = mix64(rs.seed ^ mix64(p * 0x10001ull + 0x5bd1e995ull));
         double first_xyz[3] = {0, 0, 0};
-        counters.rays.fetch_add(count, std::memory_order_relaxed);
+        tally.rays.fetch_add(count, std::memory_order_relaxed);
         for (int smp = first; smp < first + count; ++smp) {
             const std::uint64_t h = mix64(rs.seed ^ mix64(p * 0x10001ull + std::uint64_t(smp)));
             double jx = 0.5, jy = 0.5, w = 1;
@@ -200,7 +204,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                     s.spec.assign(N, 0.0f);
                     sp = s.spec.data();
                 }
-                trace(scene, s, camera.origin(), d, h, out, sp, counters);
+                trace(scene, s, camera.origin(), d, h, out, sp, tally);
                 if (spec)
                     for (size_t k = 0; k < N; ++k) spec[k] += float(w) * s.spec[k];
             }
@@ -251,7 +255,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             grid.for_each_pixel(tile, [&](size_t p) {
                 Acc acc;
                 float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;
-                sample_pixel(s, p, 0, n0, acc, spec, true);
+                sample_pixel(s, p, 0, n0, acc, spec, true, counters);
                 if (adaptive)
                     first_pass[p] = acc;
                 else
@@ -284,14 +288,14 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                         if (rendered_here(q))
                             other = first_pass[q];
                         else
-                            sample_pixel(s, q, 0, n0, other, nullptr, false);  // another rank's pixel
+                            sample_pixel(s, q, 0, n0, other, nullptr, false, uncounted);  // another rank's pixel
                         mean_of(other, mn);
                         refine = display_difference(m, mn) > rs.adaptive_threshold;
                     }
                 }
                 float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;
                 if (refine) {
-                    sample_pixel(s, p, n0, rs.adaptive_spp - n0, acc, spec, false);
+                    sample_pixel(s, p, n0, rs.adaptive_spp - n0, acc, spec, false, counters);
                     refined.fetch_add(1, std::memory_order_relaxed);
                 }
                 store(p, acc, spec);
