@@ -74,6 +74,8 @@ add_library(plateau_core SHARED
   io/display_colour.cpp
   render/environment.cpp
   render/camera.cpp
+  render/stereo.cpp
+  render/pixel_samples.cpp
   render/progress.cpp
   render/ray_tracer.cpp
   render/cluster_tracer.cpp
@@ -92,6 +94,7 @@ add_library(plateau_core SHARED
   geometry/sectors.cpp
   geometry/cluster.cpp
   geometry/polytope.cpp
+  geometry/planar_cluster.cpp
   geometry/bubbles.cpp
   geometry/mesh_cluster.cpp
   geometry/mesh_io.cpp

@@ -21,9 +21,11 @@ target_link_libraries(test_spectral PRIVATE TBB::tbb)
 plateau_add_test_suite(test_io io/image_io_test.cpp io/ocio_test.cpp io/atomic_file_test.cpp)
 plateau_add_test_suite(test_vertex_colours render/vertex_colours_test.cpp)
 plateau_add_test_suite(test_render render/environment_test.cpp render/ray_tracer_test.cpp render/renderer_test.cpp render/animation_test.cpp
-  render/aov_test.cpp render/scene_tables_test.cpp)
+  render/aov_test.cpp render/scene_tables_test.cpp render/stereo_test.cpp render/scene_file_test.cpp
+  render/pixel_samples_test.cpp)
 plateau_add_test_suite(test_geometry geometry/polytope_test.cpp geometry/intersect_test.cpp geometry/bubbles_test.cpp
-  geometry/mesh_test.cpp geometry/symmetry_test.cpp geometry/evolver_test.cpp geometry/mesh_formats_test.cpp)
+  geometry/mesh_test.cpp geometry/symmetry_test.cpp geometry/evolver_test.cpp geometry/mesh_formats_test.cpp
+  geometry/planar_cluster_test.cpp)
 # Surface Evolver's example datafiles (Debian's evolver-doc, which the set-up installs): every
 # one is read, or refused with one line (geometry/evolver_test.cpp).
 find_path(PLATEAU_EVOLVER_EXAMPLES cube.fe PATHS /usr/share/doc/evolver/examples /usr/share/doc/evolver/fe NO_DEFAULT_PATH)

@@ -5,6 +5,7 @@ find_package(X11 REQUIRED)
 plateau_add_module(viz
   display.cpp
   figure.cpp
+  line_drawing.cpp
   vtp_writer.cpp
   viewer.cpp
   view_pipeline.cpp

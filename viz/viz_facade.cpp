@@ -1,4 +1,4 @@
-// Plateau viz — the functions of figure.h, display.h, vtp_writer.h and viewer.h as the program
+// Plateau viz — the functions of figure.h, display.h, line_drawing.h, vtp_writer.h and viewer.h as the program
 // sees them: each loads the "viz" module (VTK, X11) on first use and calls its implementation
 // (viz/viz_module.h). A command that draws nothing never maps VTK.
 #include "common/module.h"
@@ -41,5 +41,7 @@ void export_view_vtp(const std::string& path, const render::ThicknessMesh& mesh,
 }
 
 std::string scheme_array_suffix(const std::string& spec) { return module().scheme_array_suffix(spec); }
+
+RgbImage render_line_drawing(const LineDrawing& drawing) { return module().render_line_drawing(drawing); }
 
 }  // namespace plateau::viz

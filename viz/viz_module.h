@@ -11,13 +11,14 @@
 
 #include "display.h"
 #include "figure.h"
+#include "line_drawing.h"
 #include "viewer.h"
 #include "vtp_writer.h"
 
 namespace plateau::viz {
 
 struct VizModule {
-    static constexpr std::uint32_t kAbi = 1;
+    static constexpr std::uint32_t kAbi = 2;
     void (*series_style)(size_t index, Series& series);
     RgbImage (*render_figure)(const Figure& figure);
     void (*save_figure_png)(const Figure& figure, const std::string& path);
@@ -35,6 +36,7 @@ struct VizModule {
                             const render::VertexColouring& colouring, double exposure_stops,
                             const std::vector<std::pair<std::string, std::string>>& metadata);
     std::string (*scheme_array_suffix)(const std::string& spec);
+    RgbImage (*render_line_drawing)(const LineDrawing& drawing);
 };
 
 }  // namespace plateau::viz

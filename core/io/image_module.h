@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "io/image_io.h"
+#include "io/ocio.h"
 
 namespace plateau::io {
 
 struct ImageModule {
-    static constexpr std::uint32_t kAbi = 2;
+    static constexpr std::uint32_t kAbi = 3;
     void (*write_exr)(const std::string& path, int width, int height, const std::vector<ImageChannel>& channels,
                       const std::vector<ImageAttribute>& attributes, const ExrStorage& storage);
     void (*write_png)(const std::string& path, int width, int height, int nchannels,
@@ -25,6 +26,9 @@ struct ImageModule {
     void (*ocio_display)(std::span<float> rgb, double exposure_stops, std::string_view from, std::string_view display,
                          std::string_view view);
     std::string (*ocio_description)();
+    std::string (*ocio_image_config_text)(const ImageLook& look);
+    void (*ocio_display_image)(std::span<float> rgb, const ImageLook& look, std::string_view view,
+                               std::string_view from);
 };
 
 struct OiioModule {
@@ -41,4 +45,6 @@ void convert(std::span<float> rgb, std::string_view from, std::string_view to);
 void display(std::span<float> rgb, double exposure_stops, std::string_view from, std::string_view display,
              std::string_view view);
 std::string description();
+std::string image_config_text(const ImageLook& look);
+void display_image(std::span<float> rgb, const ImageLook& look, std::string_view view, std::string_view from);
 }  // namespace plateau::io::ocio_impl

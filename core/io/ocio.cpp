@@ -25,6 +25,16 @@ void ocio_display(std::span<float> rgb, double exposure_stops, std::string_view 
     module().ocio_display(rgb, exposure_stops, from, display, view);
 }
 
+std::string ocio_image_config_text(const ImageLook& look) { return module().ocio_image_config_text(look); }
+
+void write_ocio_image_config(const std::string& path, const ImageLook& look) {
+    write_text_file(path, ocio_image_config_text(look));
+}
+
+void ocio_display_image(std::span<float> rgb, const ImageLook& look, std::string_view view, std::string_view from) {
+    module().ocio_display_image(rgb, look, view, from);
+}
+
 std::string ocio_description() { return module().ocio_description(); }
 
 }  // namespace plateau::io

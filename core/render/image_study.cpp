@@ -9,6 +9,7 @@
 #include "common/error.h"
 #include "common/json_reader.h"
 #include "common/parse.h"
+#include "render/output.h"
 
 namespace plateau::render {
 
@@ -20,6 +21,28 @@ std::vector<float> delta_e_map(const RenderResult& a, const RenderResult& b, dou
     for (size_t p = 0; p < out.size(); ++p) {
         const colour::XYZ xa(a.xyz[3 * p] * g, a.xyz[3 * p + 1] * g, a.xyz[3 * p + 2] * g);
         const colour::XYZ xb(b.xyz[3 * p] * g, b.xyz[3 * p + 1] * g, b.xyz[3 * p + 2] * g);
+        out[p] = float(colour::delta_E_CIE2000(colour::XYZ_to_Lab(xa, white), colour::XYZ_to_Lab(xb, white)));
+    }
+    return out;
+}
+
+std::vector<float> display_delta_e_map(const RenderResult& a, const RenderResult& b, const io::ImageLook& look,
+                                       const std::string& ocio_view) {
+    PLATEAU_CHECK(a.xyz.size() == b.xyz.size());
+    std::vector<float> da = render_rgb(a, io::kLinearRec709), db = render_rgb(b, io::kLinearRec709);
+    io::ocio_display_image(da, look, ocio_view);
+    io::ocio_display_image(db, look, ocio_view);
+    const auto decode = [](float v) {
+        const double c = std::clamp(double(v), 0.0, 1.0);
+        return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    };
+    const colour::XYZ white = colour::linear_sRGB_to_XYZ({1, 1, 1});
+    std::vector<float> out(a.xyz.size() / 3);
+    for (size_t p = 0; p < out.size(); ++p) {
+        const colour::XYZ xa =
+            colour::linear_sRGB_to_XYZ({decode(da[3 * p]), decode(da[3 * p + 1]), decode(da[3 * p + 2])});
+        const colour::XYZ xb =
+            colour::linear_sRGB_to_XYZ({decode(db[3 * p]), decode(db[3 * p + 1]), decode(db[3 * p + 2])});
         out[p] = float(colour::delta_E_CIE2000(colour::XYZ_to_Lab(xa, white), colour::XYZ_to_Lab(xb, white)));
     }
     return out;

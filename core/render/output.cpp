@@ -9,7 +9,6 @@
 #include <thread>
 
 #include "common/error.h"
-#include "common/statistics.h"
 #include "io/atomic_file.h"
 #include "io/ocio.h"
 
@@ -69,12 +68,32 @@ io::FloatImage render_exr_image(const RenderResult& r, const std::string& colors
 }
 
 double auto_exposure_stops(const RenderResult& r) {
-    std::vector<float> y;
-    y.reserve(r.xyz.size() / 3);
-    for (size_t i = 1; i < r.xyz.size(); i += 3) y.push_back(r.xyz[i]);
-    if (y.empty()) return 0;
-    const double p = select_percentile(std::span<float>(y), 0.99);
-    return p > 1e-6 ? std::log2(0.8 / p) : 0.0;
+    // δ keeps black pixels from sending the mean to −∞ (Reinhard et al. 2002, eq. 1).
+    constexpr double delta = 1e-4;
+    double sum = 0;
+    size_t n = 0;
+    for (size_t i = 1; i < r.xyz.size(); i += 3) {
+        const double y = std::max(0.0f, r.xyz[i]);
+        if (!std::isfinite(y)) continue;
+        sum += std::log(delta + y);
+        ++n;
+    }
+    if (n == 0) return 0;
+    const double mean = std::exp(sum / double(n));
+    return mean > 1e-6 ? std::log2(0.18 / mean) : 0.0;
+}
+
+std::string ocio_view_name(const std::string& view) {
+    if (view == "aces") return io::kViewACES;
+    if (view == "standard") return io::kViewStandard;
+    throw Error("output.view: '" + view + "': expected \"aces\" or \"standard\"");
+}
+
+io::ImageLook display_look(const RenderResult& r, const OutputSettings& o) {
+    io::ImageLook look;
+    look.exposure_stops = o.exposure_auto ? auto_exposure_stops(r) : o.exposure_stops;
+    look.gamut_compress = o.gamut_compress;
+    return look;
 }
 
 std::vector<std::string> default_half_channels(const std::vector<std::string>& channels) {
@@ -85,14 +104,15 @@ std::vector<std::string> default_half_channels(const std::vector<std::string>& c
     return out;
 }
 
-std::vector<std::uint8_t> render_png_pixels(const std::vector<float>& rgb, double exposure_stops) {
+std::vector<std::uint8_t> render_png_pixels(const std::vector<float>& rgb, const io::ImageLook& look,
+                                            const std::string& view) {
     std::vector<std::uint8_t> px(rgb.size());
     // In parallel blocks that stay in cache, instead of a display copy of the whole image.
     constexpr size_t kBlock = 3 * 16384;
     tbb::parallel_for(size_t(0), (rgb.size() + kBlock - 1) / kBlock, [&](size_t b) {
         const size_t first = b * kBlock, n = std::min(kBlock, rgb.size() - first);
         std::vector<float> block(rgb.begin() + long(first), rgb.begin() + long(first + n));
-        io::ocio_display(block, exposure_stops);
+        io::ocio_display_image(block, look, view);
         // floor(v + 0.5) in double is lround(v) for v >= 0, and vectorises.
         for (size_t i = 0; i < n; ++i)
             px[first + i] =
@@ -101,16 +121,18 @@ std::vector<std::uint8_t> render_png_pixels(const std::vector<float>& rgb, doubl
     return px;
 }
 
-std::vector<std::uint8_t> render_png_pixels(const RenderResult& r, double exposure_stops) {
-    return render_png_pixels(render_rgb(r, io::kLinearRec709), exposure_stops);
+std::vector<std::uint8_t> render_png_pixels(const RenderResult& r, const io::ImageLook& look,
+                                            const std::string& view) {
+    return render_png_pixels(render_rgb(r, io::kLinearRec709), look, view);
 }
 
 double write_render_outputs(const RenderResult& r, const OutputSettings& o,
                             const std::vector<io::ImageAttribute>& metadata) {
-    double exposure = o.exposure_stops;
+    const io::ImageLook look = display_look(r, o);
+    const double exposure = look.exposure_stops;
+    const std::string view = ocio_view_name(o.view);
     // The EXR, the PNG and the OCIO config appear together or not at all.
     io::OutputGroup group;
-    if (!o.png.empty() && o.exposure_auto) exposure = auto_exposure_stops(r);
     std::exception_ptr png_error, exr_error;
     // Linear Rec.709 once: the PNG's input, and the EXR's colour in its default colour space.
     const bool exr_709 = o.colorspace == io::kLinearRec709;
@@ -121,11 +143,13 @@ double write_render_outputs(const RenderResult& r, const OutputSettings& o,
     if (!o.png.empty())
         png_thread = std::thread([&] {
             try {
-                const std::vector<std::uint8_t> px = render_png_pixels(lin, exposure);
+                const std::vector<std::uint8_t> px = render_png_pixels(lin, look, view);
                 auto attrs = metadata;
                 char buf[64];
                 std::snprintf(buf, sizeof buf, "%+.3f", exposure);
                 attrs.push_back({"plateau:exposure_stops", std::string(buf)});
+                attrs.push_back({"plateau:view", "sRGB / " + view});
+                attrs.push_back({"plateau:gamut_compression", std::string(o.gamut_compress ? "on" : "off")});
                 io::PngStorage storage;
                 storage.level = o.png_level;
                 io::write_png(o.png, r.width, r.height, 3, px, attrs, storage);
@@ -160,7 +184,7 @@ double write_render_outputs(const RenderResult& r, const OutputSettings& o,
     if (png_thread.joinable()) png_thread.join();
     if (exr_error) std::rethrow_exception(exr_error);
     if (png_error) std::rethrow_exception(png_error);
-    if (!o.ocio.empty()) io::write_ocio_config(o.ocio);
+    if (!o.ocio.empty()) io::write_ocio_image_config(o.ocio, look);
     group.commit();
     return exposure;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/image_io.h"
+#include "io/ocio.h"
 #include "render/renderer.h"
 
 namespace plateau::render {
@@ -23,9 +24,14 @@ struct OutputSettings {
     /// "float" (every channel 32-bit) or "half" (every channel 16-bit).
     std::string precision = "auto";
     int png_level = 3;           ///< PNG zlib level 0..9 (pixels are the same at every level; filter "sub")
-    double exposure_stops = 0;   ///< PNG exposure
-    bool exposure_auto = false;  ///< PNG: map the 99th percentile of luminance to 0.8
+    double exposure_stops = 0;   ///< PNG exposure (the fixed default: 0)
+    bool exposure_auto = false;  ///< PNG: meter the image (auto_exposure_stops) instead
+    std::string view = "aces";   ///< PNG view: "aces" (ACES 1.0 SDR video) or "standard"
+    bool gamut_compress = true;  ///< PNG: compress out-of-gamut colours into Rec.709
 };
+
+/// The OCIO view name of OutputSettings::view ("aces" → "ACES 1.0 - SDR Video", "standard" → "Standard").
+std::string ocio_view_name(const std::string& view);
 
 /// The EXR channels stored as half floats under precision "auto": R, G, B (scene-linear colour:
 /// 11 significant bits, relative error ≤ 2^-11, far below a visible difference), normal.X/Y/Z
@@ -35,10 +41,13 @@ struct OutputSettings {
 std::vector<std::string> default_half_channels(const std::vector<std::string>& channels);
 
 /// The PNG's 8-bit sRGB pixels: linear Rec.709 (`linear_rec709`, 3 floats per pixel) through
-/// the exposure and the OCIO sRGB display transform.
-std::vector<std::uint8_t> render_png_pixels(const std::vector<float>& linear_rec709, double exposure_stops);
+/// the image's look (exposure, gamut compression) and the OCIO sRGB display's `view`
+/// (io::kViewACES, io::kViewStandard) — what `oiiotool --ociodisplay` does with the written config.
+std::vector<std::uint8_t> render_png_pixels(const std::vector<float>& linear_rec709, const io::ImageLook& look,
+                                            const std::string& view);
 /// The same from the render's XYZ.
-std::vector<std::uint8_t> render_png_pixels(const RenderResult& r, double exposure_stops);
+std::vector<std::uint8_t> render_png_pixels(const RenderResult& r, const io::ImageLook& look,
+                                            const std::string& view);
 
 /// Converts the render's XYZ to the working colour space through OCIO; 3 floats per pixel.
 std::vector<float> render_rgb(const RenderResult& r, const std::string& colorspace);
@@ -48,9 +57,14 @@ std::vector<float> render_rgb(const RenderResult& r, const std::string& colorspa
 io::FloatImage render_exr_image(const RenderResult& r, const std::string& colorspace,
                                 const std::vector<io::ImageAttribute>& metadata);
 
-/// The exposure (stops) that auto-exposure would choose: the 99th percentile of Y (nearest rank,
-/// common/statistics.h) maps to 0.8.
+/// The exposure (stops) that auto-exposure chooses: an averaging light meter — the log-average
+/// (geometric mean) luminance of the image is placed at 0.18, mid grey.
+/// Reference: Reinhard, Stark, Shirley & Ferwerda, "Photographic tone reproduction for digital
+/// images", SIGGRAPH 2002 (log-average luminance, key value 0.18).
 double auto_exposure_stops(const RenderResult& r);
+
+/// The look of the PNG of `r` (its exposure, auto-metered when asked, and gamut compression).
+io::ImageLook display_look(const RenderResult& r, const OutputSettings& o);
 
 /// Writes the requested files — the PNG on its own thread while OpenEXR compresses the EXR on
 /// every core; returns the PNG exposure used.

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "common/error.h"
+#include "common/parse.h"
 #include "common/version.h"
 #include "geometry/cluster.h"
 #include "geometry/cluster_factory.h"
@@ -225,6 +226,12 @@ std::vector<io::ImageAttribute> render_metadata(const SceneSettings& s, const Re
         {"plateau:ior", s.ior},
         {"plateau:seed", std::to_string(rs.seed)},
         {"plateau:samples_per_pixel", rs.samples_per_pixel},
+        {"plateau:pixel_filter", rs.filter.name()},
+        {"plateau:adaptive_spp", rs.adaptive_spp > rs.samples_per_pixel
+                                     ? std::to_string(rs.adaptive_spp) + " where display dE*ab > " +
+                                           format_shortest(rs.adaptive_threshold) + " (" +
+                                           std::to_string(r.timings.refined_pixels) + " pixels)"
+                                     : std::string("off")},
         {"plateau:throughput_cutoff", rs.throughput_cutoff},
         {"plateau:shortcuts", shortcuts},
         {"plateau:thickness", thickness::format_thickness_params(s.thickness)},

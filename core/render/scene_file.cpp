@@ -146,6 +146,16 @@ void parse_room(JsonObject& o, RoomSettings& r) {
         o.fail("light_grid", "expected two integers in [0, 100]");
     r.light_grid_x = int(grid[0]), r.light_grid_z = int(grid[1]);
     r.light_size = o.get_number("light_size", r.light_size, 0, 1e6);
+    r.window_spectrum = o.get_string("window_spectrum", r.window_spectrum);
+    r.light_spectrum = o.get_string("light_spectrum", r.light_spectrum);
+    for (const auto& [key, text] :
+         {std::pair{"window_spectrum", r.window_spectrum}, {"light_spectrum", r.light_spectrum}}) {
+        try {
+            colour::Illuminant::parse(text, "");
+        } catch (const Error& e) {
+            o.fail(key, std::string(e.what()).substr(2));  // "'X': unknown illuminant (expected ...)"
+        }
+    }
     for (double v : {r.size.x, r.size.y, r.size.z})
         if (!(v > 0)) o.fail("size", "every extent must be > 0");
     if (const nlohmann::json* w = o.get_raw("windows")) {
@@ -182,6 +192,9 @@ void parse_environment(JsonObject o, SceneSettings& s, const std::string& base_d
     o.finish();
 }
 
+constexpr int kSceneSpp = 1, kSceneAdaptiveSpp = 12;
+constexpr double kSceneAdaptiveThreshold = 4;
+
 void parse_render(JsonObject o, SceneSettings& s) {
     RenderSettings& r = s.render;
     s.scheme = o.get_string("scheme", s.scheme);
@@ -191,11 +204,29 @@ void parse_render(JsonObject o, SceneSettings& s) {
                                           {"averaged", "tracked"}) == "tracked";
     if (o.has("incoherent_above_nm")) s.incoherent_above_nm = o.get_optional_number("incoherent_above_nm", 0, 1e9);
     r.throughput_cutoff = o.get_number("throughput_cutoff", r.throughput_cutoff, 0, 1);
-    r.samples_per_pixel = int(o.get_int("samples_per_pixel", r.samples_per_pixel, 1, limits::kMaxSamplesPerPixel));
+    // render.spp, or its older name render.samples_per_pixel.
+    if (o.has("spp") && o.has("samples_per_pixel"))
+        o.fail("samples_per_pixel", "give render.spp or its older name render.samples_per_pixel, not both");
+    r.samples_per_pixel = int(o.get_int(o.has("samples_per_pixel") ? "samples_per_pixel" : "spp", r.samples_per_pixel,
+                                        1, limits::kMaxSamplesPerPixel));
+    if (o.has("filter")) {
+        const std::string f = o.get_string("filter", "");
+        try {
+            r.filter = PixelFilter::parse(f, "");
+        } catch (const Error& e) {
+            o.fail("filter", std::string(e.what()).substr(2));
+        }
+    }
+    r.adaptive_spp = int(o.get_int("adaptive_spp", r.adaptive_spp, 0, limits::kMaxSamplesPerPixel));
+    r.adaptive_threshold = o.get_number("adaptive_threshold", r.adaptive_threshold, 0, 1000);
     r.threads = int(o.get_int("threads", r.threads, 0, 4096));
     r.seed = std::uint64_t(o.get_int("seed", long(r.seed), 0, (1L << 53)));
     r.max_hits = int(o.get_int("max_hits", r.max_hits, 1, limits::kMaxHitsPerRay));
     r.progress = o.get_bool("progress", r.progress);
+    s.stereo.mode = o.get_choice("stereo", s.stereo.mode, {"off", "side-by-side", "anaglyph"});
+    if (o.has("eye_separation")) s.stereo.eye_separation = o.get_number("eye_separation", 0, 0, 1e6);
+    if (o.has("convergence_distance"))
+        s.stereo.convergence_distance = o.get_number("convergence_distance", 1, 0, 1e9, true);
     JsonObject sc = o.get_object("shortcuts");
     for (const auto& sh : shortcut_table()) r.shortcuts.*sh.flag = sc.get_bool(sh.name, r.shortcuts.*sh.flag);
     sc.finish();
@@ -241,6 +272,8 @@ void parse_output(JsonObject o, SceneSettings& s) {
             o.fail("exposure", "expected \"auto\" or a number of stops, got " +
                                    e->dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).substr(0, 60));
     }
+    out.view = o.get_choice("view", out.view, {"aces", "standard"});
+    out.gamut_compress = o.get_bool("gamut_compression", out.gamut_compress);
     o.finish();
 }
 
@@ -252,10 +285,15 @@ SceneSettings parse_scene(const std::string& text, const std::string& filename, 
     for (const auto& o : overrides) apply_json_override(doc, o);
     SceneSettings s;
     s.source = filename;
+    // Anti-aliasing for scene files and presets: one sample per pixel, then up to 12 where the
+    // adaptive test asks (threshold 4) — the cheapest setting measured within per-pixel ΔE00
+    // mean 0.5 and p99 3 of a 256-sample reference at 1080p (`plateau study aa`, docs/render.md).
+    s.render.samples_per_pixel = kSceneSpp;
+    s.render.adaptive_spp = kSceneAdaptiveSpp;
+    s.render.adaptive_threshold = kSceneAdaptiveThreshold;
     // Depth is bounded by parse_json_text and apply_json_override, so this recursion is shallow;
     // strings that are not UTF-8 (--set takes raw bytes) are shown with U+FFFD.
     s.canonical_json = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-    s.output.exposure_auto = true;
     JsonObject root(doc, "", filename);
     s.name = root.get_string("name", fs::path(filename).stem().string());
     parse_camera(root.get_object("camera"), s.camera);
@@ -271,6 +309,11 @@ SceneSettings parse_scene(const std::string& text, const std::string& filename, 
     parse_render(root.get_object("render"), s);
     parse_output(root.get_object("output"), s);
     root.finish();
+    if (s.stereo.mode == "anaglyph" && s.render.spectral)
+        throw Error(filename + ": render.stereo: an anaglyph has no spectral channels (set output.spectral to false)");
+    if (s.stereo.on()) {
+        eye_separation(s.camera, s.stereo);  // validate now: the camera's look_at must differ from its position
+    }
     // Validate the scheme now, so a bad scheme fails before anything is built.
     if (is_auto_scheme(s.scheme)) {
         validate_scene_scheme(s, s.scheme);

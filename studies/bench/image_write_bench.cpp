@@ -36,7 +36,7 @@ Render make(const char* preset, const std::vector<std::string>& sets) {
     Render r;
     r.result = render::render_image(s.camera, built.scene(), *scheme, s.render);
     r.exr = render::render_exr_image(r.result, "lin_rec709", render::render_metadata(s, r.result));
-    r.png = render::render_png_pixels(r.result, 0);
+    r.png = render::render_png_pixels(r.result, io::ImageLook{0.0, true}, io::kViewACES);
     return r;
 }
 
@@ -93,7 +93,7 @@ void BM_PngWrite(benchmark::State& state) {
 
 void BM_PngPixels(benchmark::State& state) {
     const auto& r = hypercube();
-    for (auto _ : state) benchmark::DoNotOptimize(render::render_png_pixels(r.result, 0).data());
+    for (auto _ : state) benchmark::DoNotOptimize(render::render_png_pixels(r.result, io::ImageLook{0.0, true}, io::kViewACES).data());
 }
 
 void BM_ExrImage(benchmark::State& state) {

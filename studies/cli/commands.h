@@ -17,6 +17,7 @@ void register_stress(CLI::App& root, Action& chosen);        // studies/stress
 void register_design(CLI::App& root, Action& chosen);        // studies/design
 void register_study_images(CLI::App& root, Action& chosen);  // studies/images (study images)
 void register_view(CLI::App& root, Action& chosen);          // studies/view
+void register_figures(CLI::App& root, Action& chosen);       // studies/figures
 
 /// The `study` parent subcommand: created on first call, returned as is afterwards, so every
 /// study (sampling, images, ...) adds itself as a child of the same `plateau study`.

@@ -12,12 +12,14 @@
 #include "common/error.h"
 #include "common/limits.h"
 #include "common/parse.h"
+#include "common/statistics.h"
 #include "figure.h"
 #include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "render/auto_scheme.h"
 #include "render/distributed.h"
 #include "render/image_study.h"
+#include "render/output.h"
 
 namespace plateau::cli {
 
@@ -181,6 +183,103 @@ int run_images(const ImagesOptions& o) {
     return 0;
 }
 
+// plateau study aa — anti-aliasing settings against a many-sample reference of the same scene.
+struct AaOptions {
+    std::string scene, preset, size = "1920x1080", configs = "1,4,16,4+16", csv;
+    std::vector<std::string> sets;
+    int reference_spp = 256, tile_fraction = 8;
+};
+
+struct AaConfig {
+    std::string label;
+    int spp = 1, adaptive_spp = 0;
+};
+
+AaConfig parse_aa_config(const std::string& t) {
+    AaConfig c;
+    c.label = t;
+    const auto plus = t.find('+');
+    c.spp = int(parse_int(t.substr(0, plus), "--configs", 1, limits::kMaxSamplesPerPixel));
+    if (plus != std::string::npos) {
+        c.adaptive_spp = int(parse_int(t.substr(plus + 1), "--configs", 1, limits::kMaxSamplesPerPixel));
+        if (c.adaptive_spp <= c.spp)
+            throw Error("--configs: '" + t + "': the adaptive total must exceed the first pass (N+M with M > N)");
+    }
+    return c;
+}
+
+int run_aa(const AaOptions& o) {
+    std::vector<std::string> sets = o.sets;
+    const auto [width, height] = parse_size(o.size, "--size", {1, 1}, {16384, 16384});
+    sets.push_back("camera.width=" + std::to_string(width));
+    sets.push_back("camera.height=" + std::to_string(height));
+    if (o.tile_fraction < 1 || o.tile_fraction > 4096)
+        throw Error("--tile-fraction: '" + std::to_string(o.tile_fraction) + "': must be in [1, 4096]");
+    if (o.reference_spp < 2 || o.reference_spp > limits::kMaxSamplesPerPixel)
+        throw Error("--reference-spp: '" + std::to_string(o.reference_spp) + "': must be in [2, 65536]");
+    std::vector<AaConfig> configs;
+    for (const auto& t : split_list(o.configs, "--configs")) configs.push_back(parse_aa_config(t));
+    if (configs.empty()) throw Error("--configs: empty");
+    if (!o.csv.empty()) check_output_path(o.csv, "--csv");
+    render::SceneSettings s = render::load_scene_or_preset(o.scene, o.preset, sets);
+    s.render.progress = false;
+    s.render.aovs.clear();
+    s.render.spectral = false;
+    const render::BuiltScene b = render::build_scene(s);
+    std::string why;
+    const auto scheme = render::make_scene_scheme(s, b, s.scheme, &why);
+    // Every tile_fraction-th tile (render/renderer.h: the tiles of one rank out of K), spread
+    // over the whole image at its full resolution, so a many-sample reference stays affordable.
+    const auto render = [&](int spp, int adaptive) {
+        render::RenderSettings rs = s.render;
+        rs.samples_per_pixel = spp;
+        rs.adaptive_spp = adaptive;
+        rs.tile_rank = 0;
+        rs.tile_ranks = o.tile_fraction;
+        return render::render_image(s.camera, b.scene(), *scheme, rs);
+    };
+    const render::RenderResult ref = render(o.reference_spp, 0);
+    const render::TileGrid grid(ref.width, ref.height);
+    std::vector<size_t> pixels;
+    for (long t = 0; t < grid.count(); t += o.tile_fraction)
+        grid.for_each_pixel(t, [&](size_t p) { pixels.push_back(p); });
+    const io::ImageLook look = render::display_look(ref, s.output);
+    const std::string view = render::ocio_view_name(s.output.view);
+    std::printf(
+        "study aa: %s, %dx%d, scheme %s, filter %s, view %s, exposure %+.2f; reference %d spp; %zu pixels "
+        "(every %d-th tile)\n",
+        s.name.c_str(), ref.width, ref.height, scheme->name().c_str(), s.render.filter.name().c_str(), view.c_str(),
+        look.exposure_stops, o.reference_spp, pixels.size(), o.tile_fraction);
+    std::printf("  %-10s %12s %10s %12s %8s %8s %8s %8s\n", "spp", "rays/pixel", "refined", "time (s)", "mean", "p95",
+                "p99", "max dE00");
+    std::string csv =
+        "config,spp,adaptive_spp,rays_per_pixel,refined_fraction,render_time_s,dE00_mean,dE00_p95,"
+        "dE00_p99,dE00_max,pixels,reference_spp,tile_fraction\n";
+    for (const auto& c : configs) {
+        const render::RenderResult r = render(c.spp, c.adaptive_spp);
+        const std::vector<float> map = render::display_delta_e_map(r, ref, look, view);
+        std::vector<float> sel;
+        sel.reserve(pixels.size());
+        for (size_t p : pixels) sel.push_back(map[p]);
+        const DeltaEStats st = delta_e_stats(sel);
+        const double rays_pp = double(r.timings.rays) / double(pixels.size());
+        const double refined = double(r.timings.refined_pixels) / double(pixels.size());
+        std::printf("  %-10s %12.2f %9.1f%% %12.3f %8.3f %8.3f %8.3f %8.3f\n", c.label.c_str(), rays_pp, 100 * refined,
+                    r.timings.render_s, st.mean, st.p95, st.p99, st.max);
+        char buf[512];
+        std::snprintf(buf, sizeof buf, "%s,%d,%d,%.4g,%.4g,%.6g,%.6g,%.6g,%.6g,%.6g,%zu,%d,%d\n", c.label.c_str(),
+                      c.spp, c.adaptive_spp, rays_pp, refined, r.timings.render_s, st.mean, st.p95, st.p99, st.max,
+                      st.count, o.reference_spp, o.tile_fraction);
+        csv += buf;
+    }
+    std::printf("  times: the render of the studied tiles only (1/%d of the image), this machine\n", o.tile_fraction);
+    if (!o.csv.empty()) {
+        io::write_text_file(o.csv, csv);
+        std::printf("  wrote CSV %s\n", o.csv.c_str());
+    }
+    return 0;
+}
+
 }  // namespace
 
 void register_study_images(CLI::App& root, Action& chosen) {
@@ -206,6 +305,22 @@ void register_study_images(CLI::App& root, Action& chosen) {
                         names + ")")
         ->capture_default_str();
     sub->callback([&chosen, o] { chosen = [o] { return run_images(*o); }; });
+
+    auto* aa = study_command(root)->add_subcommand(
+        "aa", "anti-aliasing: per-pixel dE00 of the displayed image against a many-sample reference");
+    auto a = std::make_shared<AaOptions>();
+    aa->add_option("--scene", a->scene, "scene file (JSON)");
+    aa->add_option("--preset", a->preset, "a built-in scene: 120cell, hypercube, 5cell, double-bubble, evolver");
+    aa->add_option("--set", a->sets, "override a scene value, key.path=value (repeatable)");
+    aa->add_option("--size", a->size, "image size WIDTHxHEIGHT")->capture_default_str();
+    aa->add_option("--configs", a->configs,
+                   "settings to measure: N (N samples per pixel) or N+M (N, then up to M where the adaptive test asks)")
+        ->capture_default_str();
+    aa->add_option("--reference-spp", a->reference_spp, "samples per pixel of the reference")->capture_default_str();
+    aa->add_option("--tile-fraction", a->tile_fraction, "study every K-th 16x16 tile (1 = the whole image)")
+        ->capture_default_str();
+    aa->add_option("--csv", a->csv, "write the table as CSV");
+    aa->callback([&chosen, a] { chosen = [a] { return run_aa(*a); }; });
 }
 
 }  // namespace plateau::cli

@@ -232,7 +232,19 @@ int run_render(const RenderOptions& o) {
 
     if (!o.frames_given) {
         DistributedStats ds;
-        const render::RenderResult r = render_distributed(s.camera, built.scene(), *scheme, s.render, &ds);
+        render::RenderResult r;
+        if (s.stereo.on()) {
+            DistributedStats dr;
+            const auto left = render_distributed(render::eye_camera(s.camera, s.stereo, render::Eye::Left),
+                                                 built.scene(), *scheme, s.render, &ds);
+            const auto right = render_distributed(render::eye_camera(s.camera, s.stereo, render::Eye::Right),
+                                                  built.scene(), *scheme, s.render, &dr);
+            ds.gather_s += dr.gather_s, ds.bytes += dr.bytes, ds.wall_s += dr.wall_s;
+            if (!mpi::is_root()) return 0;
+            r = render::combine_stereo(left, right, s.stereo.mode);
+        } else {
+            r = render_distributed(s.camera, built.scene(), *scheme, s.render, &ds);
+        }
         if (!mpi::is_root()) return 0;
         const auto t1 = std::chrono::steady_clock::now();
         auto meta = render::render_metadata(s, r);
@@ -247,6 +259,16 @@ int run_render(const RenderOptions& o) {
         std::printf("  time: scene %.3f s, render %.3f s (%.2f Mrays/s, %lld film hits, %.2f per ray), write %.3f s\n",
                     build_s, r.timings.render_s, r.timings.rays / r.timings.render_s * 1e-6, r.timings.film_hits,
                     double(r.timings.film_hits) / double(r.timings.rays), write_s);
+        if (s.render.adaptive_spp > s.render.samples_per_pixel)
+            std::printf("  anti-aliasing: %s filter, %d spp, up to %d in %lld pixels (%.1f%%), %.2f rays per pixel\n",
+                        s.render.filter.name().c_str(), s.render.samples_per_pixel, s.render.adaptive_spp,
+                        r.timings.refined_pixels,
+                        100.0 * double(r.timings.refined_pixels) / (double(r.width) * r.height),
+                        double(r.timings.rays) / (double(r.width) * r.height));
+        if (s.stereo.on())
+            std::printf("  stereo %s: eye separation %g, convergence distance %g (off-axis, shifted sensor)\n",
+                        s.stereo.mode.c_str(), render::eye_separation(s.camera, s.stereo),
+                        render::convergence_distance(s.camera, s.stereo));
         if (built.drainage)
             std::printf("  drainage: %s; mesh %zu vertices, solve %.3f s (in the scene time)\n",
                         drainage_summary(built).c_str(), built.drainage->mesh().vertex_count(), built.drainage_solve_s);
@@ -256,8 +278,9 @@ int run_render(const RenderOptions& o) {
         if (!s.output.exr.empty())
             std::printf("  wrote EXR %s (%s)\n", s.output.exr.c_str(), s.output.colorspace.c_str());
         if (!s.output.png.empty())
-            std::printf("  wrote PNG %s (OCIO sRGB display, exposure %+.2f stops%s)\n", s.output.png.c_str(), exposure,
-                        s.output.exposure_auto ? ", auto" : "");
+            std::printf("  wrote PNG %s (OCIO sRGB / %s, exposure %+.2f stops%s%s)\n", s.output.png.c_str(),
+                        render::ocio_view_name(s.output.view).c_str(), exposure, s.output.exposure_auto ? ", auto" : "",
+                        s.output.gamut_compress ? ", gamut compressed" : "");
         if (!s.output.ocio.empty()) std::printf("  wrote OCIO config %s\n", s.output.ocio.c_str());
         return 0;
     }
@@ -282,8 +305,24 @@ int run_render(const RenderOptions& o) {
         }
     }
     todo = mpi::broadcast(todo);
+    // One exposure for every frame, so a sequence does not flicker: the fixed exposure, or with
+    // "auto" the meter reading of frame 1 (rendered at a quarter of the size, 1 sample per pixel).
+    if (s.output.exposure_auto && mpi::is_root()) {
+        render::CameraSettings meter = s.camera;
+        meter.width = std::max(1, meter.width / 4);
+        meter.height = std::max(1, meter.height / 4);
+        render::RenderSettings mrs = s.render;
+        mrs.progress = false;
+        mrs.aovs.clear();
+        mrs.spectral = false;
+        mrs.samples_per_pixel = 1;
+        s.output.exposure_stops = render::auto_exposure_stops(render::render_image(meter, built.scene(), *scheme, mrs));
+        std::printf("  auto exposure metered on frame 1: %+.2f stops, used for every frame\n", s.output.exposure_stops);
+    }
+    s.output.exposure_auto = false;
     out_dir.keep();
-    if (!s.output.ocio.empty() && mpi::is_root()) io::write_ocio_config(s.output.ocio);
+    if (!s.output.ocio.empty() && mpi::is_root())
+        io::write_ocio_image_config(s.output.ocio, {s.output.exposure_stops, s.output.gamut_compress});
     const int K = mpi::active() ? mpi::size() : 1, me = mpi::active() ? mpi::rank() : 0;
     const int reused = o.frames - int(todo.size());
     if (mpi::is_root()) {
@@ -346,7 +385,15 @@ int run_render(const RenderOptions& o) {
             const auto t1 = std::chrono::steady_clock::now();
             const render::BuiltScene frame_scene = render::build_scene(s, af);
             scene_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-            r = render::render_image(s.camera, frame_scene.scene(), *scheme, rs);
+            if (s.stereo.on())
+                r = render::combine_stereo(
+                    render::render_image(render::eye_camera(s.camera, s.stereo, render::Eye::Left), frame_scene.scene(),
+                                         *scheme, rs),
+                    render::render_image(render::eye_camera(s.camera, s.stereo, render::Eye::Right),
+                                         frame_scene.scene(), *scheme, rs),
+                    s.stereo.mode);
+            else
+                r = render::render_image(s.camera, frame_scene.scene(), *scheme, rs);
         }
         if (!mpi::is_root()) {
             if (mine < todo.size()) {
