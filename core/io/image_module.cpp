@@ -43,23 +43,9 @@ Imf::Compression exr_method(const std::string& name) {
         {"b44", Imf::B44_COMPRESSION},  {"b44a", Imf::B44A_COMPRESSION}, {"dwaa", Imf::DWAA_COMPRESSION},
         {"dwab", Imf::DWAB_COMPRESSION}};
     for (const auto& [n, m] : methods)
-        if (name == n) c.method = m;
-    if (c.method == Imf::NUM_COMPRESSION_METHODS)
-        throw Error(path + ": unknown EXR compression '" + text +
-                    "' (none, rle, zips, zip, piz, pxr24, b44, b44a, "
-                    "dwaa, dwab)");
-    if (colon != std::string::npos) {
-        const std::string level = text.substr(colon + 1), what = path + ": EXR compression '" + text + "'";
-        if (c.method == Imf::ZIP_COMPRESSION || c.method == Imf::ZIPS_COMPRESSION)
-            c.zip_level = int(parse_int(level, what + " (zlib level)", 1, 9));
-        else if (c.method == Imf::DWAA_COMPRESSION || c.method == Imf::DWAB_COMPRESSION)
-            c.dwa_level = float(parse_double(level, what + " (DWA level)"));
-        else
-            throw Error(what + ": only zip, zips, dwaa and dwab take a level");
-        if (c.dwa_level != -1 && !(c.dwa_level > 0 && c.dwa_level <= 1000))
-            throw Error(what + ": the DWA level must be in (0, 1000]");
-    }
-    return c;
+        if (name == n) return m;
+    PLATEAU_CHECK_MSG(false, "exr_compressions() and the OpenEXR methods disagree");
+    return Imf::NO_COMPRESSION;
 }
 
 int exr_threads(int requested) {
