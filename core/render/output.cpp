@@ -121,8 +121,7 @@ std::vector<std::uint8_t> render_png_pixels(const std::vector<float>& rgb, const
     return px;
 }
 
-std::vector<std::uint8_t> render_png_pixels(const RenderResult& r, const io::ImageLook& look,
-                                            const std::string& view) {
+std::vector<std::uint8_t> render_png_pixels(const RenderResult& r, const io::ImageLook& look, const std::string& view) {
     return render_png_pixels(render_rgb(r, io::kLinearRec709), look, view);
 }
 

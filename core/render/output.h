@@ -46,8 +46,7 @@ std::vector<std::string> default_half_channels(const std::vector<std::string>& c
 std::vector<std::uint8_t> render_png_pixels(const std::vector<float>& linear_rec709, const io::ImageLook& look,
                                             const std::string& view);
 /// The same from the render's XYZ.
-std::vector<std::uint8_t> render_png_pixels(const RenderResult& r, const io::ImageLook& look,
-                                            const std::string& view);
+std::vector<std::uint8_t> render_png_pixels(const RenderResult& r, const io::ImageLook& look, const std::string& view);
 
 /// Converts the render's XYZ to the working colour space through OCIO; 3 floats per pixel.
 std::vector<float> render_rgb(const RenderResult& r, const std::string& colorspace);

@@ -93,7 +93,8 @@ void BM_PngWrite(benchmark::State& state) {
 
 void BM_PngPixels(benchmark::State& state) {
     const auto& r = hypercube();
-    for (auto _ : state) benchmark::DoNotOptimize(render::render_png_pixels(r.result, io::ImageLook{0.0, true}, io::kViewACES).data());
+    for (auto _ : state)
+        benchmark::DoNotOptimize(render::render_png_pixels(r.result, io::ImageLook{0.0, true}, io::kViewACES).data());
 }
 
 void BM_ExrImage(benchmark::State& state) {

@@ -48,11 +48,12 @@ if(PLATEAU_IDIFF)
   endforeach()
 endif()
 
-# study images under MPI: every render is split by tiles; the errors equal the single-process run.
+# study images under MPI: every render is split by tiles; the errors equal the single-process run
+# (regression value: uniform16's mean 0.037 is what one process prints for this anti-aliased scene).
 add_test(NAME mpi.study_images_np2 COMMAND ${PLATEAU_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:plateau> study images
   --preset hypercube --size 96x54 --repeats 1 --schemes uniform16,rgb2)
 set_tests_properties(mpi.study_images_np2 PROPERTIES ENVIRONMENT "${_mpienv}" LABELS mpi TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "2 MPI ranks.*uniform16 +16 .*0\\.04[0-9]+ .*rgb2 +6 ")
+  PASS_REGULAR_EXPRESSION "2 MPI ranks.*uniform16 +16 .* 0\\.037 .*rgb2 +6 ")
 
 # study sampling under MPI: the grid is split across ranks; the CSV equals the one-process CSV.
 set(_sargs study sampling --schemes rgb2,uniform41,hero8,lut --thickness 0:2000:10 --angles 0,60 --repeats 1)
