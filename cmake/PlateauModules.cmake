@@ -14,7 +14,12 @@ function(plateau_add_module name)
     LIBRARY_OUTPUT_DIRECTORY ${PLATEAU_MODULE_DIR})
   target_link_libraries(plateau_module_${name} PRIVATE plateau_core plateau_compile_options)
   target_link_options(plateau_module_${name} PRIVATE
-    "-Wl,--version-script=${PROJECT_SOURCE_DIR}/cmake/plateau_module.map" -Wl,--no-undefined)
+    "-Wl,--version-script=${PROJECT_SOURCE_DIR}/cmake/plateau_module.map")
+  # Every symbol resolved at link time, except in a sanitizer build: clang links the sanitizer
+  # runtime into executables only, so a module's __asan_* references resolve when it is loaded.
+  if(NOT PLATEAU_SANITIZE)
+    target_link_options(plateau_module_${name} PRIVATE -Wl,--no-undefined)
+  endif()
   set_property(TARGET plateau_module_${name} APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/plateau_module.map)
   add_dependencies(plateau_modules plateau_module_${name})
 endfunction()

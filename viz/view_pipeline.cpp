@@ -345,7 +345,7 @@ Imath::V3d ViewPipeline::eye() const {
 }
 
 std::pair<int, int> ViewPipeline::chart_size() {
-    const auto& r = view_layout()[kChartPanel];
+    const ViewRect r = view_layout()[kChartPanel];  // a copy: view_layout() returns by value
     int* size = window->GetSize();
     return {std::max(64, static_cast<int>(std::lround((r.x1 - r.x0) * size[0]))),
             std::max(64, static_cast<int>(std::lround((r.y1 - r.y0) * size[1])))};

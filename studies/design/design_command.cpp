@@ -274,7 +274,8 @@ int run_design_curve(const CurveOptionText& o) {
             throw Error("--families: '" + f + "': expected uniform, wavenumber or gauss");
     c.max_fixed_nodes = static_cast<int>(parse_int(o.max_fixed, "--max-fixed", 3, 4001));
     c.max_designed_nodes = static_cast<int>(parse_int(o.max_designed, "--max-designed", 3, 256));
-    const auto [width, height] = parse_size(o.size, "--size", {400, 400}, {8000, 8000});
+    const auto size = parse_size(o.size, "--size", {400, 400}, {8000, 8000});
+    const int width = size.first, height = size.second;  // not a structured binding: lambdas capture it (clang 14)
     for (auto [path, what] :
          {std::pair{o.csv, "--csv"}, std::pair{o.png, "--png"}, std::pair{o.json, "--json"}, std::pair{o.md, "--md"}})
         if (!path.empty()) check_output_path(path, what);
