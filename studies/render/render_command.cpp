@@ -217,9 +217,11 @@ int run_render(const RenderOptions& o) {
     };
     if (!render::is_auto_scheme(s.scheme)) check_render_memory(*render::make_scene_scheme(s, s.scheme));
     OutputDirectory out_dir(mpi::is_root() ? o.out_dir : "");
-    for (auto [p, what] : {std::pair{s.output.exr, "output.exr"}, std::pair{s.output.png, "output.png"},
-                           std::pair{s.output.ocio, "output.ocio"}})
-        if (!p.empty()) io::check_writable_destination(p, what);
+    // Only rank 0 creates the output directory and writes; the other ranks would race its creation.
+    if (mpi::is_root())
+        for (auto [p, what] : {std::pair{s.output.exr, "output.exr"}, std::pair{s.output.png, "output.png"},
+                               std::pair{s.output.ocio, "output.ocio"}})
+            if (!p.empty()) io::check_writable_destination(p, what);
     if (mpi::active() && !mpi::is_root()) s.render.progress = false;
 
     const auto t0 = std::chrono::steady_clock::now();
