@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "common/error.h"
@@ -71,7 +72,8 @@ double PixelFilter::eval(double x) const {
 
 namespace {
 constexpr int kBins = 2048;
-}
+constexpr int kGuide = 4096;
+}  // namespace
 
 FilterSampler::FilterSampler(const PixelFilter& f) : m_filter(f) {
     m_cdf.assign(kBins + 1, 0.0);
@@ -87,12 +89,20 @@ FilterSampler::FilterSampler(const PixelFilter& f) : m_filter(f) {
     const double total = m_cdf.back();
     PLATEAU_CHECK(total > 0);
     for (double& c : m_cdf) c /= total;
+    // Guide table (Chen & Asau 1974): for each of kGuide equal steps of u, the last bin whose CDF
+    // start lies at or below it, so that offset() walks a few bins instead of bisecting.
+    m_guide.resize(kGuide);
+    for (int g = 0; g < kGuide; ++g) {
+        const auto it = std::upper_bound(m_cdf.begin(), m_cdf.end(), double(g) / kGuide);
+        m_guide[size_t(g)] = std::clamp(int(it - m_cdf.begin()) - 1, 0, kBins - 1);
+    }
 }
 
 double FilterSampler::offset(double u, double& sign) const {
     // The bin whose CDF interval holds u, then linear within it (|f| is piecewise constant there).
-    const auto it = std::upper_bound(m_cdf.begin(), m_cdf.end(), u);
-    const int i = std::clamp(int(it - m_cdf.begin()) - 1, 0, kBins - 1);
+    // The same bin as the bisection upper_bound(u) − 1: start from the guide, walk forward.
+    int i = m_guide[size_t(std::clamp(int(u * kGuide), 0, kGuide - 1))];
+    while (i < kBins - 1 && m_cdf[size_t(i) + 1] <= u) ++i;
     const double lo = m_cdf[size_t(i)], hi = m_cdf[size_t(i) + 1];
     const double t = hi > lo ? (u - lo) / (hi - lo) : 0.5;
     sign = m_sign[size_t(i)];
@@ -147,25 +157,30 @@ void sobol_owen_2d(std::uint64_t pixel_seed, std::uint32_t index, double& u, dou
     v = y * 0x1.0p-32;
 }
 
-namespace {
-void compressed_lab(const double xyz[3], double lab[3]) {
+double decision_cbrt(double x) {
+    // The exponent divided by three in the bit pattern (within 4 % of the root for normal x > 0),
+    // then three Newton steps x_{k+1} = x_k − (x_k³ − t)/(3 x_k²): the relative error squares at
+    // each step, 4e-2 → 2e-3 → 4e-6 → 2e-11. Only for the renderer's decisions (a few per pixel),
+    // where std::cbrt was a tenth of the render time.
+    if (!(x > 0x1p-1000)) return std::cbrt(x);
+    std::uint64_t i;
+    std::memcpy(&i, &x, sizeof i);
+    i = i / 3 + 0x2A9F7893782DA1CEull;
+    double y;
+    std::memcpy(&y, &i, sizeof y);
+    for (int k = 0; k < 3; ++k) y -= (y * y * y - x) / (3 * y * y);
+    return y;
+}
+
+void display_lab(const double xyz[3], double lab[3]) {
     const double k = 1.0 / (1.0 + std::max(0.0, xyz[1]));
     // D65 white (CIE 15:2004): Xn = 0.95047, Yn = 1, Zn = 1.08883.
-    const auto f = [](double t) { return t > 216.0 / 24389 ? std::cbrt(t) : (24389.0 / 27 * t + 16) / 116; };
+    const auto f = [](double t) { return t > 216.0 / 24389 ? decision_cbrt(t) : (24389.0 / 27 * t + 16) / 116; };
     const double fx = f(std::max(0.0, xyz[0]) * k / 0.95047), fy = f(std::max(0.0, xyz[1]) * k),
                  fz = f(std::max(0.0, xyz[2]) * k / 1.08883);
     lab[0] = 116 * fy - 16;
     lab[1] = 500 * (fx - fy);
     lab[2] = 200 * (fy - fz);
-}
-}  // namespace
-
-double display_difference(const double a[3], const double b[3]) {
-    double la[3], lb[3];
-    compressed_lab(a, la);
-    compressed_lab(b, lb);
-    return std::sqrt((la[0] - lb[0]) * (la[0] - lb[0]) + (la[1] - lb[1]) * (la[1] - lb[1]) +
-                     (la[2] - lb[2]) * (la[2] - lb[2]));
 }
 
 }  // namespace plateau::render

@@ -20,6 +20,7 @@
 // §8.8 (FilterSampler).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -54,14 +55,26 @@ public:
 private:
     PixelFilter m_filter;
     std::vector<double> m_cdf, m_sign;  // bins over [−r, r]
+    std::vector<int> m_guide;           // u step → first candidate bin
 };
 
 /// The i-th point of pixel `pixel_seed`'s Owen-scrambled Sobol sequence in [0, 1)².
 void sobol_owen_2d(std::uint64_t pixel_seed, std::uint32_t index, double& u, double& v);
 
-/// A colour difference for deciding where a pixel needs more samples: CIE 1976 ΔE*ab between
-/// XYZ colours compressed as XYZ/(1 + Y) (so highlights far above white differ as they look on
+/// The colour space in which the renderer decides where a pixel needs more samples: CIE 1976
+/// L*a*b* of XYZ compressed as XYZ/(1 + Y) (so highlights far above white differ as they look on
 /// a display that rolls them off), against the D65 white.
-double display_difference(const double a[3], const double b[3]);
+void display_lab(const double xyz[3], double lab[3]);
+
+/// The cube root as display_lab takes it: to 1e-10 relative for x > 2^-1000, 5× cheaper than
+/// std::cbrt.
+double decision_cbrt(double x);
+
+/// CIE 1976 ΔE*ab between two display_lab colours.
+template <class T, class U>
+double lab_distance(const T a[3], const U b[3]) {
+    const double d0 = double(a[0]) - double(b[0]), d1 = double(a[1]) - double(b[1]), d2 = double(a[2]) - double(b[2]);
+    return std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+}
 
 }  // namespace plateau::render

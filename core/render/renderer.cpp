@@ -40,15 +40,18 @@ namespace {
 // Per-pixel random numbers: a stateless hash of (seed, pixel, sample).
 std::uint64_t mix64(std::uint64_t z) { return splitmix64(z); }
 
+// Per thread (Scratch), summed after the render: shared atomics cost a cache-line transfer
+// between cores on every ray.
+struct Counters {
+    long long hits = 0, early = 0, rays = 0;
+};
+
 struct Scratch {
     std::unique_ptr<spectral::FilmStack> stack;  // this thread's accumulator
     std::vector<SurfaceHit> hits;
     std::vector<float> spec;        // one sample's spectral radiance (weighted into the pixel's)
     double first_thickness_nm = 0;  // of hits.front(), for the thickness AOV
-};
-
-struct Counters {
-    std::atomic<long long> hits{0}, early{0}, rays{0};
+    Counters counters, uncounted;   // this thread's rays and hits; `uncounted` for other ranks' pixels
 };
 
 /// How a render composes films: the scheme's accumulator lit by the environment's emitters,
@@ -81,10 +84,10 @@ void trace(const FilmScene& scene, Scratch& s, const V3d& o, const V3d& d, std::
         const double thick = scene.thickness_nm(h.film, h.position);
         if (&h == &s.hits.front()) s.first_thickness_nm = thick;
         const bool going = stack.add_film(thick, cos_i, scene.environment->lookup(h.position, d - n * (2.0 * dn)));
-        counters.hits.fetch_add(1, std::memory_order_relaxed);
+        ++counters.hits;
         last = h.position;
         if (!going) {
-            counters.early.fetch_add(1, std::memory_order_relaxed);
+            ++counters.early;
             break;
         }
     }
@@ -141,10 +144,16 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     // on first-pass values, so the image is the same for any thread count and any MPI ranks.
     const int n0 = rs.samples_per_pixel;
     const bool adaptive = rs.adaptive_spp > n0;
-    const bool centre_only = n0 == 1 && !adaptive;
+    // One first-pass sample is the pixel centre: an unrefined pixel is its centre (sharp, and
+    // without the jitter of a single filter sample, which would itself trigger refinement).
+    const bool centre_first = n0 == 1;
+    // A refined pixel that started from the centre drops it and takes adaptive_spp filter
+    // samples (a stratified Sobol prefix); from n0 > 1 it keeps its first pass and adds to it.
+    // With adaptive_step S (n0 < S < adaptive_spp) refinement stops at S samples unless those
+    // differ from each other by more than the threshold.
+    const int step = rs.adaptive_step > n0 && rs.adaptive_step < rs.adaptive_spp ? rs.adaptive_step : 0;
     Progress progress("render " + scheme.name(),
                       (ntiles + rs.tile_ranks - 1 - rs.tile_rank) / rs.tile_ranks * (adaptive ? 2 : 1), rs.progress);
-    Counters counters;
     tbb::enumerable_thread_specific<Scratch> scratch;
     const auto t1 = std::chrono::steady_clock::now();
     res.timings.setup_s = std::chrono::duration<double>(t1 - t0).count();
@@ -167,23 +176,29 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     struct Acc {
         colour::XYZ xyz{0, 0, 0};
         double w = 0;      // samples taken
-        float spread = 0;  // largest display_difference of a sample from the first sample
+        float spread = 0;  // largest lab_distance (display_lab) of a sample from the first sample
+    };
+    // What pass 2 decides from, per pixel: the first pass's display_lab mean and spread.
+    struct Decision {
+        float lab[3] = {0, 0, 0};
+        float spread = 0;
     };
     // Samples [first, first + count) of pixel p into `acc` (and, weighted, into `spec`); the
     // first-hit AOVs from sample 0 when `aov`.
     // `tally`: the counters the rays add to (a neighbour re-traced for another rank's decision
     // counts nowhere, so the counters summed over ranks equal one process's).
-    Counters uncounted;
+    // `centre`: sample 0 is the pixel centre (the first pass with one sample).
+    // `spread`: track the samples' spread (only where a decision reads it).
     const auto sample_pixel = [&](Scratch& s, size_t p, int first, int count, Acc& acc, float* spec, bool aov,
-                                  Counters& tally) {
+                                  Counters& tally, bool centre = false, bool spread = false) {
         const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
         const std::uint64_t pixel_seed = mix64(rs.seed ^ mix64(p * 0x10001ull + 0x5bd1e995ull));
-        double first_xyz[3] = {0, 0, 0};
-        tally.rays.fetch_add(count, std::memory_order_relaxed);
+        double first_lab[3] = {0, 0, 0};
+        tally.rays += count;
         for (int smp = first; smp < first + count; ++smp) {
             const std::uint64_t h = mix64(rs.seed ^ mix64(p * 0x10001ull + std::uint64_t(smp)));
             double jx = 0.5, jy = 0.5, w = 1;
-            if (!centre_only) {
+            if (!(centre && smp == 0)) {
                 double u, v, sx, sy;
                 sobol_owen_2d(pixel_seed, std::uint32_t(smp), u, v);
                 jx += filter.offset(u, sx);
@@ -228,15 +243,31 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             }
             for (int c = 0; c < 3; ++c) acc.xyz[c] += w * out[c];
             acc.w += 1;
-            const double o3[3] = {out[0], out[1], out[2]};
-            if (smp == first)
-                for (int c = 0; c < 3; ++c) first_xyz[c] = o3[c];
-            else if (adaptive)
-                acc.spread = std::max(acc.spread, float(display_difference(o3, first_xyz)));
+            // The spread of the samples since `first`, for the adaptive decisions.
+            if (spread && count > 1) {
+                const double o3[3] = {out[0], out[1], out[2]};
+                if (smp == first)
+                    display_lab(o3, first_lab);
+                else {
+                    double lab[3];
+                    display_lab(o3, lab);
+                    acc.spread = std::max(acc.spread, float(lab_distance(lab, first_lab)));
+                }
+            }
         }
     };
     const auto mean_of = [](const Acc& a, double m[3]) {
         for (int c = 0; c < 3; ++c) m[c] = a.w != 0 ? a.xyz[c] / a.w : 0.0;
+    };
+    // The first-pass mean's display Lab, computed once per pixel for the neighbour comparisons.
+    const auto decision_of = [&](const Acc& a) {
+        double m[3], lab[3];
+        mean_of(a, m);
+        display_lab(m, lab);
+        Decision d;
+        for (int c = 0; c < 3; ++c) d.lab[c] = float(lab[c]);
+        d.spread = a.spread;
+        return d;
     };
     const auto store = [&](size_t p, const Acc& acc, float* spec) {
         double m[3];
@@ -245,8 +276,11 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
         if (spec)
             for (size_t k = 0; k < N; ++k) spec[k] = float(spec[k] / acc.w);
     };
-    std::vector<Acc> first_pass(adaptive ? npix : 0);
-    std::atomic<long long> refined{0};
+    // Pass 1 stores a centre-first pixel at once (a refined one starts afresh); a pixel whose
+    // first pass has several samples keeps its sums for pass 2 to add to.
+    std::vector<Decision> decisions(adaptive ? npix : 0);
+    std::vector<Acc> kept(adaptive && !centre_first ? npix : 0);
+    std::atomic<long long> refined{0}, refined_more{0};
     const auto pass1 = [&](const tbb::blocked_range<long>& range) {
         Scratch& s = scratch.local();
         if (!s.stack) s.stack = stack->clone();
@@ -255,9 +289,10 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             grid.for_each_pixel(tile, [&](size_t p) {
                 Acc acc;
                 float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;
-                sample_pixel(s, p, 0, n0, acc, spec, true, counters);
-                if (adaptive)
-                    first_pass[p] = acc;
+                sample_pixel(s, p, 0, n0, acc, spec, true, s.counters, centre_first, adaptive);
+                if (adaptive) decisions[p] = decision_of(acc);
+                if (adaptive && !centre_first)
+                    kept[p] = acc;
                 else
                     store(p, acc, spec);
             });
@@ -274,30 +309,50 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
         for (long tile = range.begin(); tile != range.end(); ++tile) {
             if (tile % rs.tile_ranks != rs.tile_rank) continue;
             grid.for_each_pixel(tile, [&](size_t p) {
-                Acc acc = first_pass[p];
-                bool refine = acc.spread > rs.adaptive_threshold;
+                const Decision& here = decisions[p];
+                bool refine = here.spread > rs.adaptive_threshold;
                 if (!refine) {
-                    double m[3], mn[3];
-                    mean_of(acc, m);
                     const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
                     const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
                     for (int k = 0; k < 4 && !refine; ++k) {
                         if (nx[k] < 0 || ny[k] < 0 || nx[k] >= res.width || ny[k] >= res.height) continue;
                         const size_t q = size_t(ny[k]) * size_t(res.width) + size_t(nx[k]);
-                        Acc other;
+                        Decision other;
                         if (rendered_here(q))
-                            other = first_pass[q];
-                        else
-                            sample_pixel(s, q, 0, n0, other, nullptr, false, uncounted);  // another rank's pixel
-                        mean_of(other, mn);
-                        refine = display_difference(m, mn) > rs.adaptive_threshold;
+                            other = decisions[q];
+                        else {  // another rank's pixel
+                            Acc a;
+                            sample_pixel(s, q, 0, n0, a, nullptr, false, s.uncounted, centre_first, true);
+                            other = decision_of(a);
+                        }
+                        refine = lab_distance(here.lab, other.lab) > rs.adaptive_threshold;
                     }
                 }
                 float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;
-                if (refine) {
-                    sample_pixel(s, p, n0, rs.adaptive_spp - n0, acc, spec, false, counters);
-                    refined.fetch_add(1, std::memory_order_relaxed);
+                if (!refine) {
+                    if (!centre_first) store(p, kept[p], spec);
+                    return;
                 }
+                Acc acc;
+                int have = 0;
+                if (centre_first) {
+                    if (spec) std::fill(spec, spec + N, 0.0f);
+                } else
+                    acc = kept[p], have = n0;
+                if (step) {
+                    // The pixel's own first `step` filter samples decide whether it goes on.
+                    Acc part;
+                    sample_pixel(s, p, have, step - have, part, spec, false, s.counters, false, true);
+                    for (int c = 0; c < 3; ++c) acc.xyz[c] += part.xyz[c];
+                    acc.w += part.w;
+                    have = step;
+                    if (part.spread > rs.adaptive_threshold) {
+                        sample_pixel(s, p, have, rs.adaptive_spp - have, acc, spec, false, s.counters);
+                        refined_more.fetch_add(1, std::memory_order_relaxed);
+                    }
+                } else
+                    sample_pixel(s, p, have, rs.adaptive_spp - have, acc, spec, false, s.counters);
+                refined.fetch_add(1, std::memory_order_relaxed);
                 store(p, acc, spec);
             });
             progress.advance();
@@ -309,9 +364,12 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     progress.finish();
     res.timings.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     res.timings.refined_pixels = refined.load();
-    res.timings.rays = counters.rays.load();
-    res.timings.film_hits = counters.hits.load();
-    res.timings.terminated_early = counters.early.load();
+    res.timings.refined_to_max = step ? refined_more.load() : refined.load();
+    for (const Scratch& s : scratch) {
+        res.timings.rays += s.counters.rays;
+        res.timings.film_hits += s.counters.hits;
+        res.timings.terminated_early += s.counters.early;
+    }
 
     return res;
 }

@@ -58,11 +58,16 @@ struct RenderSettings {
     /// Anti-aliasing (render/pixel_samples.h): samples per pixel of the first pass, the
     /// reconstruction filter, and adaptive refinement up to `adaptive_spp` samples where the
     /// pixel's samples or its neighbours differ by more than `adaptive_threshold`
-    /// (display_difference). One sample without refinement is the pixel centre (no anti-aliasing).
-    int samples_per_pixel = 4;
+    /// (lab_distance of display_lab colours), in two steps when `adaptive_step` lies between:
+    /// `adaptive_step` samples first, the rest only where those differ by more than the threshold.
+    /// A one-sample first pass is the pixel centre; a refined pixel then drops it for
+    /// `adaptive_spp` filter samples. One sample without refinement: no anti-aliasing.
+    /// The defaults are the scene files' (render/scene_file.cpp, docs/render.md).
+    int samples_per_pixel = 1;
     PixelFilter filter;
     int adaptive_spp = 16;
-    double adaptive_threshold = 2.0;
+    int adaptive_step = 0;
+    double adaptive_threshold = 12.0;
     int threads = 0;  ///< 0 = all cores
     std::uint64_t seed = 1;
     int max_hits = 256;
@@ -107,6 +112,7 @@ struct RenderTimings {
     double setup_s = 0, render_s = 0;
     long long rays = 0, film_hits = 0, terminated_early = 0;
     long long refined_pixels = 0;  ///< pixels that took the adaptive second pass
+    long long refined_to_max = 0;  ///< of those, the pixels that went on to adaptive_spp samples
 };
 
 struct RenderResult {

@@ -227,11 +227,15 @@ std::vector<io::ImageAttribute> render_metadata(const SceneSettings& s, const Re
         {"plateau:seed", std::to_string(rs.seed)},
         {"plateau:samples_per_pixel", rs.samples_per_pixel},
         {"plateau:pixel_filter", rs.filter.name()},
-        {"plateau:adaptive_spp", rs.adaptive_spp > rs.samples_per_pixel
-                                     ? std::to_string(rs.adaptive_spp) + " where display dE*ab > " +
-                                           format_shortest(rs.adaptive_threshold) + " (" +
-                                           std::to_string(r.timings.refined_pixels) + " pixels)"
-                                     : std::string("off")},
+        {"plateau:adaptive_spp",
+         rs.adaptive_spp > rs.samples_per_pixel
+             ? std::to_string(rs.adaptive_spp) + " where display dE*ab > " + format_shortest(rs.adaptive_threshold) +
+                   (rs.adaptive_step > rs.samples_per_pixel && rs.adaptive_step < rs.adaptive_spp
+                        ? ", in steps of " + std::to_string(rs.adaptive_step)
+                        : std::string()) +
+                   " (" + std::to_string(r.timings.refined_pixels) + " pixels, " +
+                   std::to_string(r.timings.refined_to_max) + " to the maximum)"
+             : std::string("off")},
         {"plateau:throughput_cutoff", rs.throughput_cutoff},
         {"plateau:shortcuts", shortcuts},
         {"plateau:thickness", thickness::format_thickness_params(s.thickness)},

@@ -192,9 +192,6 @@ void parse_environment(JsonObject o, SceneSettings& s, const std::string& base_d
     o.finish();
 }
 
-constexpr int kSceneSpp = 1, kSceneAdaptiveSpp = 12;
-constexpr double kSceneAdaptiveThreshold = 4;
-
 void parse_render(JsonObject o, SceneSettings& s) {
     RenderSettings& r = s.render;
     s.scheme = o.get_string("scheme", s.scheme);
@@ -218,7 +215,13 @@ void parse_render(JsonObject o, SceneSettings& s) {
         }
     }
     r.adaptive_spp = int(o.get_int("adaptive_spp", r.adaptive_spp, 0, limits::kMaxSamplesPerPixel));
+    r.adaptive_step = int(o.get_int("adaptive_step", r.adaptive_step, 0, limits::kMaxSamplesPerPixel));
     r.adaptive_threshold = o.get_number("adaptive_threshold", r.adaptive_threshold, 0, 1000);
+    if (r.adaptive_step != 0 && r.adaptive_spp > r.samples_per_pixel &&
+        !(r.adaptive_step > r.samples_per_pixel && r.adaptive_step < r.adaptive_spp))
+        o.fail("adaptive_step", std::to_string(r.adaptive_step) + ": must lie between render.spp (" +
+                                    std::to_string(r.samples_per_pixel) + ") and render.adaptive_spp (" +
+                                    std::to_string(r.adaptive_spp) + "), or be 0");
     r.threads = int(o.get_int("threads", r.threads, 0, 4096));
     r.seed = std::uint64_t(o.get_int("seed", long(r.seed), 0, (1L << 53)));
     r.max_hits = int(o.get_int("max_hits", r.max_hits, 1, limits::kMaxHitsPerRay));
@@ -285,12 +288,7 @@ SceneSettings parse_scene(const std::string& text, const std::string& filename, 
     for (const auto& o : overrides) apply_json_override(doc, o);
     SceneSettings s;
     s.source = filename;
-    // Anti-aliasing for scene files and presets: one sample per pixel, then up to 12 where the
-    // adaptive test asks (threshold 4) — the cheapest setting measured within per-pixel ΔE00
-    // mean 0.5 and p99 3 of a 256-sample reference at 1080p (`plateau study aa`, docs/render.md).
-    s.render.samples_per_pixel = kSceneSpp;
-    s.render.adaptive_spp = kSceneAdaptiveSpp;
-    s.render.adaptive_threshold = kSceneAdaptiveThreshold;
+    // Anti-aliasing: RenderSettings' defaults (render/renderer.h), measured in docs/render.md.
     // Depth is bounded by parse_json_text and apply_json_override, so this recursion is shallow;
     // strings that are not UTF-8 (--set takes raw bytes) are shown with U+FFFD.
     s.canonical_json = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);

@@ -64,6 +64,32 @@ double gradient_noise(double x, double y, double z, std::uint32_t seed) {
                 lerp(v, lerp(u, n001, n101), lerp(u, n011, n111)));
 }
 
+/// Three gradient noises at one point with three seeds (the domain warp): the lattice cell, its
+/// fades and offsets are shared; each value is bit-identical to gradient_noise with that seed.
+void gradient_noise3(double x, double y, double z, const std::uint32_t seed[3], double out[3]) {
+    const double fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
+    const auto X = static_cast<std::uint32_t>(static_cast<std::int64_t>(fx));
+    const auto Y = static_cast<std::uint32_t>(static_cast<std::int64_t>(fy));
+    const auto Z = static_cast<std::uint32_t>(static_cast<std::int64_t>(fz));
+    x -= fx;
+    y -= fy;
+    z -= fz;
+    const double u = fade(x), v = fade(y), w = fade(z);
+    for (int k = 0; k < 3; ++k) {
+        const std::uint32_t sd = seed[k];
+        const double n000 = grad(hash(X, Y, Z, sd), x, y, z);
+        const double n100 = grad(hash(X + 1, Y, Z, sd), x - 1, y, z);
+        const double n010 = grad(hash(X, Y + 1, Z, sd), x, y - 1, z);
+        const double n110 = grad(hash(X + 1, Y + 1, Z, sd), x - 1, y - 1, z);
+        const double n001 = grad(hash(X, Y, Z + 1, sd), x, y, z - 1);
+        const double n101 = grad(hash(X + 1, Y, Z + 1, sd), x - 1, y, z - 1);
+        const double n011 = grad(hash(X, Y + 1, Z + 1, sd), x, y - 1, z - 1);
+        const double n111 = grad(hash(X + 1, Y + 1, Z + 1, sd), x - 1, y - 1, z - 1);
+        out[k] = lerp(w, lerp(v, lerp(u, n000, n100), lerp(u, n010, n110)),
+                      lerp(v, lerp(u, n001, n101), lerp(u, n011, n111)));
+    }
+}
+
 [[noreturn]] void bad(std::string_view what, const std::string& key, const std::string& value, const std::string& why) {
     throw Error(std::string(what) + ": " + key + "=" + value + ": " + why);
 }
@@ -174,12 +200,12 @@ double ThicknessField::noise(int film_id, const Vec3& p, const BubbleFrame& fram
     const double f = m_p.frequency, fh = m_p.frequency / m_p.anisotropy;
     double x = fh * d.dot(m_h1), y = f * d.dot(m_p.up), z = fh * d.dot(m_h2);
     if (m_p.warp > 0) {
-        const double wx = gradient_noise(x, y, z, s1 ^ 0xA511E9B3u);
-        const double wy = gradient_noise(x, y, z, s1 ^ 0x63D83595u);
-        const double wz = gradient_noise(x, y, z, s1 ^ 0x1B873593u);
-        x += m_p.warp * wx;
-        y += m_p.warp * wy;
-        z += m_p.warp * wz;
+        const std::uint32_t seeds[3] = {s1 ^ 0xA511E9B3u, s1 ^ 0x63D83595u, s1 ^ 0x1B873593u};
+        double wv[3];
+        gradient_noise3(x, y, z, seeds, wv);
+        x += m_p.warp * wv[0];
+        y += m_p.warp * wv[1];
+        z += m_p.warp * wv[2];
     }
     double sum = 0, amp = 1, freq = 1;
     for (int o = 0; o < m_p.octaves; ++o) {

@@ -185,14 +185,14 @@ int run_images(const ImagesOptions& o) {
 
 // plateau study aa — anti-aliasing settings against a many-sample reference of the same scene.
 struct AaOptions {
-    std::string scene, preset, size = "1920x1080", configs = "1,4,16,4+16", csv;
+    std::string scene, preset, size = "1920x1080", configs = "1,1+16,1+4+16,4,16", csv;
     std::vector<std::string> sets;
     int reference_spp = 256, tile_fraction = 8;
 };
 
 struct AaConfig {
     std::string label;
-    int spp = 1, adaptive_spp = 0;
+    int spp = 1, adaptive_spp = 0, adaptive_step = 0;
 };
 
 AaConfig parse_aa_config(const std::string& t) {
@@ -201,7 +201,16 @@ AaConfig parse_aa_config(const std::string& t) {
     const auto plus = t.find('+');
     c.spp = int(parse_int(t.substr(0, plus), "--configs", 1, limits::kMaxSamplesPerPixel));
     if (plus != std::string::npos) {
-        c.adaptive_spp = int(parse_int(t.substr(plus + 1), "--configs", 1, limits::kMaxSamplesPerPixel));
+        const std::string rest = t.substr(plus + 1);
+        const auto plus2 = rest.find('+');
+        c.adaptive_spp = int(parse_int(rest.substr(plus2 == std::string::npos ? 0 : plus2 + 1), "--configs", 1,
+                                       limits::kMaxSamplesPerPixel));
+        if (plus2 != std::string::npos) {
+            c.adaptive_step = int(parse_int(rest.substr(0, plus2), "--configs", 1, limits::kMaxSamplesPerPixel));
+            if (!(c.adaptive_step > c.spp && c.adaptive_step < c.adaptive_spp))
+                throw Error("--configs: '" + t +
+                            "': the step must lie between the first pass and the total (N+S+M with N < S < M)");
+        }
         if (c.adaptive_spp <= c.spp)
             throw Error("--configs: '" + t + "': the adaptive total must exceed the first pass (N+M with M > N)");
     }
@@ -230,15 +239,16 @@ int run_aa(const AaOptions& o) {
     const auto scheme = render::make_scene_scheme(s, b, s.scheme, &why);
     // Every tile_fraction-th tile (render/renderer.h: the tiles of one rank out of K), spread
     // over the whole image at its full resolution, so a many-sample reference stays affordable.
-    const auto render = [&](int spp, int adaptive) {
+    const auto render = [&](int spp, int adaptive, int step) {
         render::RenderSettings rs = s.render;
         rs.samples_per_pixel = spp;
         rs.adaptive_spp = adaptive;
+        rs.adaptive_step = step;
         rs.tile_rank = 0;
         rs.tile_ranks = o.tile_fraction;
         return render::render_image(s.camera, b.scene(), *scheme, rs);
     };
-    const render::RenderResult ref = render(o.reference_spp, 0);
+    const render::RenderResult ref = render(o.reference_spp, 0, 0);
     const render::TileGrid grid(ref.width, ref.height);
     std::vector<size_t> pixels;
     for (long t = 0; t < grid.count(); t += o.tile_fraction)
@@ -254,9 +264,9 @@ int run_aa(const AaOptions& o) {
                 "p99", "max dE00");
     std::string csv =
         "config,spp,adaptive_spp,rays_per_pixel,refined_fraction,render_time_s,dE00_mean,dE00_p95,"
-        "dE00_p99,dE00_max,pixels,reference_spp,tile_fraction\n";
+        "dE00_p99,dE00_max,pixels,reference_spp,tile_fraction,adaptive_step\n";
     for (const auto& c : configs) {
-        const render::RenderResult r = render(c.spp, c.adaptive_spp);
+        const render::RenderResult r = render(c.spp, c.adaptive_spp, c.adaptive_step);
         const std::vector<float> map = render::display_delta_e_map(r, ref, look, view);
         std::vector<float> sel;
         sel.reserve(pixels.size());
@@ -267,9 +277,9 @@ int run_aa(const AaOptions& o) {
         std::printf("  %-10s %12.2f %9.1f%% %12.3f %8.3f %8.3f %8.3f %8.3f\n", c.label.c_str(), rays_pp, 100 * refined,
                     r.timings.render_s, st.mean, st.p95, st.p99, st.max);
         char buf[512];
-        std::snprintf(buf, sizeof buf, "%s,%d,%d,%.4g,%.4g,%.6g,%.6g,%.6g,%.6g,%.6g,%zu,%d,%d\n", c.label.c_str(),
+        std::snprintf(buf, sizeof buf, "%s,%d,%d,%.4g,%.4g,%.6g,%.6g,%.6g,%.6g,%.6g,%zu,%d,%d,%d\n", c.label.c_str(),
                       c.spp, c.adaptive_spp, rays_pp, refined, r.timings.render_s, st.mean, st.p95, st.p99, st.max,
-                      st.count, o.reference_spp, o.tile_fraction);
+                      st.count, o.reference_spp, o.tile_fraction, c.adaptive_step);
         csv += buf;
     }
     std::printf("  times: the render of the studied tiles only (1/%d of the image), this machine\n", o.tile_fraction);
@@ -314,7 +324,8 @@ void register_study_images(CLI::App& root, Action& chosen) {
     aa->add_option("--set", a->sets, "override a scene value, key.path=value (repeatable)");
     aa->add_option("--size", a->size, "image size WIDTHxHEIGHT")->capture_default_str();
     aa->add_option("--configs", a->configs,
-                   "settings to measure: N (N samples per pixel) or N+M (N, then up to M where the adaptive test asks)")
+                   "settings to measure: N (N samples per pixel), N+M (N, then M where the adaptive test asks) or "
+                   "N+S+M (S first, M where those S differ)")
         ->capture_default_str();
     aa->add_option("--reference-spp", a->reference_spp, "samples per pixel of the reference")->capture_default_str();
     aa->add_option("--tile-fraction", a->tile_fraction, "study every K-th 16x16 tile (1 = the whole image)")

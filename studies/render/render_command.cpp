@@ -261,12 +261,19 @@ int run_render(const RenderOptions& o) {
         std::printf("  time: scene %.3f s, render %.3f s (%.2f Mrays/s, %lld film hits, %.2f per ray), write %.3f s\n",
                     build_s, r.timings.render_s, r.timings.rays / r.timings.render_s * 1e-6, r.timings.film_hits,
                     double(r.timings.film_hits) / double(r.timings.rays), write_s);
-        if (s.render.adaptive_spp > s.render.samples_per_pixel)
-            std::printf("  anti-aliasing: %s filter, %d spp, up to %d in %lld pixels (%.1f%%), %.2f rays per pixel\n",
-                        s.render.filter.name().c_str(), s.render.samples_per_pixel, s.render.adaptive_spp,
-                        r.timings.refined_pixels,
-                        100.0 * double(r.timings.refined_pixels) / (double(r.width) * r.height),
-                        double(r.timings.rays) / (double(r.width) * r.height));
+        if (s.render.adaptive_spp > s.render.samples_per_pixel) {
+            const double npix = double(r.width) * r.height;
+            const auto& rs = s.render;
+            const bool stepped = rs.adaptive_step > rs.samples_per_pixel && rs.adaptive_step < rs.adaptive_spp;
+            std::printf("  anti-aliasing: %s filter, %d spp, %s%d in %lld pixels (%.1f%%)", rs.filter.name().c_str(),
+                        rs.samples_per_pixel, rs.samples_per_pixel == 1 ? "the centre, refined to " : "up to ",
+                        stepped ? rs.adaptive_step : rs.adaptive_spp, r.timings.refined_pixels,
+                        100.0 * double(r.timings.refined_pixels) / npix);
+            if (stepped)
+                std::printf(", %d in %lld (%.1f%%)", rs.adaptive_spp, r.timings.refined_to_max,
+                            100.0 * double(r.timings.refined_to_max) / npix);
+            std::printf(", %.2f rays per pixel\n", double(r.timings.rays) / npix);
+        }
         if (s.stereo.on())
             std::printf("  stereo %s: eye separation %g, convergence distance %g (off-axis, shifted sensor)\n",
                         s.stereo.mode.c_str(), render::eye_separation(s.camera, s.stereo),

@@ -87,3 +87,42 @@ TEST(PixelSamples, MitchellHasNegativeLobesAndTheOthersDoNot) {
     EXPECT_THROW(PixelFilter::parse("gaussian:9", "render.filter"), Error);
     EXPECT_EQ(PixelFilter::parse("gaussian:2", "render.filter").name(), "gaussian:2");
 }
+
+TEST(PixelSamples, FilterSamplerInvertsItsCdfExactlyAtEveryQuantile) {
+    // The inverse CDF of |f| is monotone, continuous (|f| > 0 inside the support of these
+    // filters) and maps the quartiles of a symmetric filter to ±q and 0: for the triangle of
+    // radius 1, F(x) = (1 + x)²/2 on [−1, 0], so the first quartile is x = 1/√2 − 1.
+    const FilterSampler tri(PixelFilter::parse("triangle", "test"));
+    double sign;
+    EXPECT_NEAR(tri.offset(0.25, sign), std::sqrt(0.5) - 1, 1e-6);
+    EXPECT_NEAR(tri.offset(0.5, sign), 0.0, 1e-9);
+    EXPECT_NEAR(tri.offset(0.75, sign), 1 - std::sqrt(0.5), 1e-6);
+    for (const char* spec : {"box", "triangle", "gaussian", "blackman-harris", "mitchell", "mitchell:3.5"}) {
+        const FilterSampler s(PixelFilter::parse(spec, "test"));
+        double last = -s.filter().radius - 1e-12;
+        for (int i = 0; i < 100000; ++i) {
+            const double x = s.offset(i / 100000.0, sign);
+            ASSERT_GE(x, last) << spec << " " << i;  // monotone: the guide table never skips a bin
+            ASSERT_LE(x - last, 0.05 * s.filter().radius) << spec << " " << i;  // and never jumps
+            last = x;
+        }
+        EXPECT_LE(last, s.filter().radius) << spec;
+    }
+}
+
+TEST(PixelSamples, DecisionCubeRootAgreesWithTheLibrary) {
+    // decision_cbrt: three Newton steps from the exponent-third bit pattern, to 1e-10 relative.
+    for (double x = 1e-300; x < 1e300; x *= 1.37) {
+        const double r = std::cbrt(x);
+        ASSERT_NEAR(decision_cbrt(x), r, 1e-10 * r) << x;
+    }
+    EXPECT_EQ(decision_cbrt(0.0), 0.0);
+    // display_lab of the D65 white compressed by 1/(1 + Y) at Y = 1: L* of Y = 1/2 is
+    // 116 · 0.5^(1/3) − 16 = 76.0693 (CIE 15:2004), a* = b* = 0.
+    const double white[3] = {0.95047, 1.0, 1.08883};
+    double lab[3];
+    display_lab(white, lab);
+    EXPECT_NEAR(lab[0], 116 * std::cbrt(0.5) - 16, 1e-9);
+    EXPECT_NEAR(lab[1], 0.0, 1e-9);
+    EXPECT_NEAR(lab[2], 0.0, 1e-9);
+}

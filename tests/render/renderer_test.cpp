@@ -171,26 +171,66 @@ TEST(AntiAliasing, AdaptiveImageIsBitIdenticalForAnyTileSplit) {
     cam.fov_deg = 60;
     cam.width = 50, cam.height = 37;
     auto s = spectral::make_scheme("uniform8", {});
-    RenderSettings whole;  // the defaults: 4 samples, adaptive up to 16
-    ASSERT_GT(whole.adaptive_spp, whole.samples_per_pixel);
-    const auto a = render_image(cam, scene, *s, whole);
-    EXPECT_GT(a.timings.refined_pixels, 0);
-    EXPECT_LT(a.timings.refined_pixels, long(cam.width) * cam.height);
-    const TileGrid grid(cam.width, cam.height);
-    for (int rank = 0; rank < 3; ++rank) {
-        RenderSettings part = whole;
-        part.tile_rank = rank, part.tile_ranks = 3;
-        part.threads = 1 + rank % 2;
-        const auto b = render_image(cam, scene, *s, part);
-        for (long t = rank; t < grid.count(); t += 3)
-            grid.for_each_pixel(t, [&](size_t p) {
-                EXPECT_EQ(0, std::memcmp(&a.xyz[3 * p], &b.xyz[3 * p], 3 * sizeof(float))) << rank << " " << p;
-            });
+    // The defaults (the centre, refined to 16), two steps (4, then 16), and a 2-sample first pass.
+    RenderSettings dflt, stepped, two;
+    stepped.adaptive_step = 4;
+    two.samples_per_pixel = 2;
+    for (const RenderSettings& whole : {dflt, stepped, two}) {
+        ASSERT_GT(whole.adaptive_spp, whole.samples_per_pixel);
+        const auto a = render_image(cam, scene, *s, whole);
+        EXPECT_GT(a.timings.refined_pixels, 0);
+        EXPECT_LT(a.timings.refined_pixels, long(cam.width) * cam.height);
+        const TileGrid grid(cam.width, cam.height);
+        for (int rank = 0; rank < 3; ++rank) {
+            RenderSettings part = whole;
+            part.tile_rank = rank, part.tile_ranks = 3;
+            part.threads = 1 + rank % 2;
+            const auto b = render_image(cam, scene, *s, part);
+            for (long t = rank; t < grid.count(); t += 3)
+                grid.for_each_pixel(t, [&](size_t p) {
+                    EXPECT_EQ(0, std::memcmp(&a.xyz[3 * p], &b.xyz[3 * p], 3 * sizeof(float)))
+                        << whole.samples_per_pixel << "+" << whole.adaptive_step << " " << rank << " " << p;
+                });
+        }
     }
 }
 
+// With one first-pass sample a pixel the adaptive test leaves alone is exactly its centre (the
+// image without anti-aliasing), and a refined one is the mean of adaptive_spp filter samples:
+// with a box filter and a uniform sky every sample sees the same radiance, so it equals the
+// centre too (to float rounding of the sum); with two steps at most as many pixels go to the
+// maximum as were refined.
+TEST(AntiAliasing, UnrefinedPixelsAreTheirCentresAndStepsRefineNoMore) {
+    Planes planes;
+    planes.z = {0, -0.5};
+    RayTracer tracer(&planes, nullptr);
+    HalfSky sky;
+    FilmScene scene{&tracer, &sky, [](int f, const V3d& p) { return 200 + 300 * f + 100 * std::sin(9 * p.x + p.y); }};
+    CameraSettings cam;
+    cam.position = V3d(0.3, -2, 0.4);
+    cam.look_at = V3d(0, 0, 0);
+    cam.up = V3d(0, 0, 1);
+    cam.fov_deg = 60;
+    cam.width = 50, cam.height = 37;
+    auto s = spectral::make_scheme("uniform8", {});
+    RenderSettings dflt, centres, stepped;
+    centres.adaptive_spp = 0;
+    stepped.adaptive_step = 4;
+    const auto a = render_image(cam, scene, *s, dflt), c = render_image(cam, scene, *s, centres),
+               st = render_image(cam, scene, *s, stepped);
+    long same = 0;
+    for (size_t p = 0; p < a.xyz.size() / 3; ++p) same += std::memcmp(&a.xyz[3 * p], &c.xyz[3 * p], 12) == 0;
+    EXPECT_GE(same, long(a.xyz.size() / 3) - a.timings.refined_pixels);
+    EXPECT_GT(a.timings.refined_pixels, 0);
+    EXPECT_EQ(a.timings.refined_to_max, a.timings.refined_pixels);   // no step: all go to 16
+    EXPECT_EQ(st.timings.refined_pixels, a.timings.refined_pixels);  // the same first-pass test
+    EXPECT_LE(st.timings.refined_to_max, st.timings.refined_pixels);
+    EXPECT_LT(st.timings.rays, a.timings.rays);
+}
+
 // The sub-pixel samples converge: against a 256-sample reference with the same filter, the
-// default (4 samples, adaptive up to 16) is much closer than the pixel centres. A box filter
+// default (the centre, refined to 16 filter samples where neighbours differ) is much closer than
+// the pixel centres. A box filter
 // over a pixel is its average radiance (Pharr, Jakob & Humphreys, PBR 4th ed., §8.8), which
 // Owen-scrambled Sobol points integrate at O(N^-3/4) or better for a piecewise smooth image
 // with edges (Owen, "Scrambled net variance for integrals of smooth functions", Ann. Stat. 1997).

@@ -87,12 +87,21 @@ TEST(SceneFile, StereoKeys) {
 }
 
 TEST(SceneFile, AntiAliasingIsOnByDefaultAndTheOldSampleKeyStillWorks) {
+    // One rule: scene files, presets and the library's RenderSettings share the defaults (the
+    // pixel centre, then 16 filter samples where the display colour differs by more than 12).
+    const RenderSettings library;
+    EXPECT_EQ(library.samples_per_pixel, 1);
+    EXPECT_EQ(library.adaptive_spp, 16);
+    EXPECT_EQ(library.adaptive_step, 0);
+    EXPECT_EQ(library.adaptive_threshold, 12.0);
     for (const SceneSettings& s : {parse("{}"), load_preset("120cell", {}), load_preset("hypercube", {})}) {
-        EXPECT_EQ(s.render.samples_per_pixel, 1) << s.source;
-        EXPECT_EQ(s.render.adaptive_spp, 12) << s.source;
-        EXPECT_EQ(s.render.adaptive_threshold, 4.0) << s.source;
+        EXPECT_EQ(s.render.samples_per_pixel, library.samples_per_pixel) << s.source;
+        EXPECT_EQ(s.render.adaptive_spp, library.adaptive_spp) << s.source;
+        EXPECT_EQ(s.render.adaptive_step, library.adaptive_step) << s.source;
+        EXPECT_EQ(s.render.adaptive_threshold, library.adaptive_threshold) << s.source;
         EXPECT_EQ(s.render.filter.name(), "blackman-harris:1.5") << s.source;
     }
+    EXPECT_EQ(parse(R"({"render": {"adaptive_step": 4}})").render.adaptive_step, 4);
     EXPECT_EQ(parse(R"({"render": {"spp": 9}})").render.samples_per_pixel, 9);
     EXPECT_EQ(parse(R"({"render": {"samples_per_pixel": 2}})").render.samples_per_pixel, 2);
     EXPECT_EQ(parse(R"({"render": {"filter": "mitchell"}})").render.filter.name(), "mitchell:2");
