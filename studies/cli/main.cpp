@@ -1,7 +1,10 @@
 // plateau — the command-line front end of Plateau. Every subcommand is registered from its
 // own folder under studies/ (see cli/command.h).
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <new>
@@ -25,10 +28,49 @@ void report_libraries() {
         std::fclose(f);
     }
 }
+
+// Commands that fill images of many megabytes. On this kind of machine every fresh 4 KiB page
+// costs a trap into the kernel (measured: copying a 25 MB plane takes 50 ms, almost all of it
+// page faults), so they run with glibc's malloc asking for transparent huge pages on its large
+// blocks (the tunable glibc.malloc.hugetlb=1: madvise(MADV_HUGEPAGE), used when the kernel's THP
+// mode is "madvise"). A tunable is read only at start-up, so the process sets it and executes
+// itself again, once; PLATEAU_HUGEPAGES=0 turns this off (docs/design.md §8.1).
+bool image_command(const char* word) {
+    for (const char* c : {"render", "study", "figures", "chart", "thickness"})
+        if (std::strcmp(word, c) == 0) return true;
+    return false;
+}
+
+bool thp_is_madvise() {
+    std::FILE* f = std::fopen("/sys/kernel/mm/transparent_hugepage/enabled", "r");
+    if (!f) return false;
+    char buf[128] = {0};
+    const size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+    std::fclose(f);
+    return n > 0 && std::strstr(buf, "[madvise]") != nullptr;
+}
+
+void run_with_huge_pages(int argc, char** argv) {
+    if (argc < 2 || !image_command(argv[1])) return;
+    const char* off = std::getenv("PLATEAU_HUGEPAGES");
+    if (off && std::strcmp(off, "0") == 0) return;
+    const char* old = std::getenv("GLIBC_TUNABLES");
+    const std::string had = old ? old : "";
+    if (had.find("glibc.malloc.hugetlb") != std::string::npos || !thp_is_madvise()) return;
+    const std::string tunables = (had.empty() ? "" : had + ":") + "glibc.malloc.hugetlb=1";
+    if (::setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
+    ::execv("/proc/self/exe", argv);
+    // Not executable again (no /proc): carry on with ordinary pages.
+    if (old)
+        ::setenv("GLIBC_TUNABLES", old, 1);
+    else
+        ::unsetenv("GLIBC_TUNABLES");
+}
 }  // namespace
 
 int main(int argc, char** argv) {
     using namespace plateau;
+    run_with_huge_pages(argc, argv);
     if (std::getenv("PLATEAU_REPORT_LIBRARIES")) std::atexit(report_libraries);
     cli::mpi::init(&argc, &argv);
     // SIGINT/SIGTERM remove the temporary files of outputs being written, then end the process.
