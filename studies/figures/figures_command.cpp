@@ -215,12 +215,17 @@ Written render_plate(const FiguresOptions& o, const std::string& preset, const s
     const render::BuiltScene built = render::build_scene(s);
     const auto scheme = render::make_scene_scheme(s, s.scheme);
     const render::RenderResult r = render_distributed(s.camera, built.scene(), *scheme, s.render);
-    char how[320];
-    const int extra = s.render.adaptive_spp > s.render.samples_per_pixel ? s.render.adaptive_spp : 0;
-    std::snprintf(how, sizeof how,
-                  " Preset %s, %dx%d, scheme %s, %d samples per pixel%s%s (%s filter), sRGB / %s, exposure %+.1f.",
-                  preset.c_str(), r.width, r.height, r.scheme.c_str(), s.render.samples_per_pixel,
-                  extra ? ", up to " : "", extra ? std::to_string(extra).c_str() : "", s.render.filter.name().c_str(),
+    // How the picture was sampled, in words: "the pixel centre, 16 samples where neighbours
+    // differ", or "N samples per pixel[, up to M where neighbours differ]".
+    const auto& rs = s.render;
+    std::string sampling = rs.samples_per_pixel == 1 ? std::string("the pixel centre")
+                                                     : std::to_string(rs.samples_per_pixel) + " samples per pixel";
+    if (rs.adaptive_spp > rs.samples_per_pixel)
+        sampling += (rs.samples_per_pixel == 1 ? ", " : ", up to ") + std::to_string(rs.adaptive_spp) +
+                    " samples where neighbours differ";
+    char how[400];
+    std::snprintf(how, sizeof how, " Preset %s, %dx%d, scheme %s, %s (%s filter), sRGB / %s, exposure %+.1f.",
+                  preset.c_str(), r.width, r.height, r.scheme.c_str(), sampling.c_str(), rs.filter.name().c_str(),
                   render::ocio_view_name(s.output.view).c_str(), s.output.exposure_stops);
     const std::string caption = caption_text + how;
     if (mpi::is_root()) {
