@@ -389,8 +389,16 @@ std::string settings_hash(const SceneSettings& s, const std::string& extra) {
         doc.erase("name");
     }
     // Sorted keys (nlohmann's object is a std::map), so the order of keys in the file is irrelevant.
-    const std::string text = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n" + extra +
-                             "\nplateau " + PLATEAU_VERSION_STRING;
+    // The effective sampling and film settings too: a default that changes between versions
+    // (anti-aliasing, the thickness field) changes the pixels without changing the scene text.
+    const RenderSettings& r = s.render;
+    const std::string effective =
+        "spp=" + std::to_string(r.samples_per_pixel) + ",adaptive_spp=" + std::to_string(r.adaptive_spp) +
+        ",adaptive_step=" + std::to_string(r.adaptive_step) +
+        ",adaptive_threshold=" + format_shortest(r.adaptive_threshold) + ",filter=" + r.filter.name() +
+        ",seed=" + std::to_string(r.seed) + ";" + thickness::format_thickness_params(s.thickness);
+    const std::string text = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n" + effective +
+                             "\n" + extra + "\nplateau " + PLATEAU_VERSION_STRING;
     std::uint64_t h = 0xcbf29ce484222325ull;
     for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
     char buf[17];

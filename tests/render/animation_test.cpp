@@ -89,6 +89,13 @@ TEST(Animation, SettingsHashSeesWhatChangesPixelsOnly) {
     EXPECT_NE(hash({"render.scheme=rgb2"}), base);
     EXPECT_NE(hash({"camera.width=100"}), base);
     EXPECT_NE(hash({}, "drift=0.01"), base);
+    // Settings that only their defaults give (no key in the scene text) count as well.
+    render::SceneSettings other = render::load_preset("hypercube", {});
+    other.render.adaptive_threshold += 1;
+    EXPECT_NE(render::settings_hash(other, ""), base);
+    other = render::load_preset("hypercube", {});
+    other.thickness.octaves += 1;
+    EXPECT_NE(render::settings_hash(other, ""), base);
     const std::string a = "{\"camera\": {\"width\": 64, \"height\": 36}, \"render\": {\"scheme\": \"rgb2\"}}";
     const std::string b = "{\"render\": {\"scheme\": \"rgb2\"}, \"camera\": {\"height\": 36, \"width\": 64}}";
     EXPECT_EQ(render::settings_hash(render::parse_scene(a, "a.json", "", {}), ""),
