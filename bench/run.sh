@@ -73,6 +73,8 @@ add '`plateau color delta-e`' "PLATEAU color delta-e --lab1 50,2.6772,-79.7751 -
 add '`plateau film` 10⁶ points → CSV' "PLATEAU film --thickness 0:1246:1 --angle 0,45 --wavelength 380:780:1 --csv $work/film.csv"
 add '`plateau render --preset hypercube` 1920×1080' "PLATEAU render --preset hypercube --size 1920x1080 --quiet --out $work/r"
 add '`plateau render --preset 120cell` 1920×1080' "PLATEAU render --preset 120cell --size 1920x1080 --quiet --out $work/r"
+add '`plateau render --preset hypercube` 1920×1080, pixel centres (`render.adaptive_spp=0`)' "PLATEAU render --preset hypercube --size 1920x1080 --quiet --out $work/r --set render.adaptive_spp=0"
+add '`plateau render --preset 120cell` 1920×1080, pixel centres (`render.adaptive_spp=0`)' "PLATEAU render --preset 120cell --size 1920x1080 --quiet --out $work/r --set render.adaptive_spp=0"
 mkdir -p "$work/r"
 
 if [ -n "$baseline" ]; then
