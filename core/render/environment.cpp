@@ -7,6 +7,7 @@
 
 #include "colour/colorimetry.h"
 #include "common/error.h"
+#include "common/random.h"
 #include "io/image_io.h"
 
 namespace plateau::render {
@@ -96,6 +97,7 @@ public:
         s.weight[0] = 1.0f;
         if (axis == 1) {
             s.emitter[0] = positive ? ceiling_class(p) : static_cast<std::uint16_t>(kFloor);
+            if (!positive) s.weight[0] = static_cast<float>(floorboard(p));
             return s;
         }
         // Wall: horizontal coordinate u along the wall, vertical v relative to the room centre.
@@ -129,6 +131,28 @@ public:
     }
 
 private:
+    /// The floor's brightness at p relative to its mean: boards 0.3 wide running front to back,
+    /// 2.4 long with staggered joints, each a shade of its own (0.85–1.15, from a hash of the
+    /// board) with a faint grain along it — so that the floor, in view and in the films, reads as
+    /// a floor and shows the perspective. No dark gaps: their thin high-contrast lines would send
+    /// most floor pixels to the anti-aliasing's refinement.
+    static double floorboard(const V3d& p) {
+        constexpr double width = 0.3, length = 2.4;
+        const double bx = p.x / width;
+        const double column = std::floor(bx);
+        // Joints staggered by a third of a board from one column to the next.
+        const double bz = p.z / length + std::fmod(column * (1.0 / 3.0), 1.0);
+        const double row = std::floor(bz);
+        const double fx = (bx - column) * width, fz = (bz - row) * length;
+        const std::uint64_t h = splitmix64(
+            static_cast<std::uint64_t>(static_cast<std::int64_t>(column) * 1000003 + static_cast<std::int64_t>(row)));
+        const double shade = 0.85 + 0.3 * static_cast<double>(h >> 11) * 0x1.0p-53;
+        const double phase = static_cast<double>(h & 1023u) * (2 * std::numbers::pi / 1024);
+        const double grain =
+            1 + 0.05 * std::sin(2 * std::numbers::pi * 9 * (fx / width) + 0.8 * std::sin(1.7 * fz + phase));
+        return shade * grain;
+    }
+
     std::uint16_t ceiling_class(const V3d& p) const {
         const double sx = m_s.size.x / (m_s.light_grid_x + 1), sz = m_s.size.z / (m_s.light_grid_z + 1);
         const double x = p.x - (m_s.center.x - 0.5 * m_s.size.x), z = p.z - (m_s.center.z - 0.5 * m_s.size.z);

@@ -57,6 +57,29 @@ TEST(Room, LooksUpCeilingLightsFloorWallsAndWindows) {
     EXPECT_EQ(room->lookup(V3d(100, 0, 0), V3d(0, -1, 0)).emitter[0], 3);
 }
 
+// The floor is boards of their own shades (0.85–1.15 with a ±5 % grain), so its mean radiance
+// stays the calibrated floor_radiance: the weights average to 1 over the floor and vary between
+// neighbouring boards.
+TEST(Room, FloorBoardsVaryAroundTheCalibratedMean) {
+    RoomSettings s = RoomSettings::defaults();
+    auto room = make_room(s);
+    const V3d c = s.center;
+    double sum = 0, lo = 10, hi = 0;
+    const int n = 200;
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < n; ++k) {
+            // Points on a grid over the middle 10 × 10 of the 12 × 12 floor, seen from the centre.
+            const V3d target(c.x - 5 + 10.0 * (i + 0.5) / n, c.y - 0.5 * s.size.y, c.z - 5 + 10.0 * (k + 0.5) / n);
+            const EnvSample e = room->lookup(c, (target - c).normalized());
+            ASSERT_EQ(e.emitter[0], 3);
+            sum += e.weight[0], lo = std::min(lo, double(e.weight[0])), hi = std::max(hi, double(e.weight[0]));
+        }
+    EXPECT_NEAR(sum / (n * n), 1.0, 0.03);
+    EXPECT_GE(lo, 0.85 * 0.95 - 1e-6);
+    EXPECT_LE(hi, 1.15 * 1.05 + 1e-6);
+    EXPECT_GT(hi - lo, 0.2);  // the boards differ
+}
+
 TEST(Room, RejectsBadSettings) {
     RoomSettings s = RoomSettings::defaults();
     s.size = V3d(0, 1, 1);
