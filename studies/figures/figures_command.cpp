@@ -93,8 +93,9 @@ viz::LineDrawing::Patch face_patch(const geometry::Dodecahedron& d, int f, int n
     return p;
 }
 
-/// The camera of Fig. 2a/2b: the pole face on top, seen from 30° above the equator.
-void sphere_camera(viz::LineDrawing& dr, const V3d& pole) {
+/// The camera of Fig. 2a/2b: the pole face on top, seen from 30° above the equator. Returns its
+/// position.
+V3d sphere_camera(viz::LineDrawing& dr, const V3d& pole) {
     const V3d any = std::abs(pole.x) < 0.9 ? V3d(1, 0, 0) : V3d(0, 1, 0);
     const V3d h = (any - pole * pole.dot(any)).normalized();
     const double el = 30 * std::numbers::pi / 180, az = 20 * std::numbers::pi / 180;
@@ -104,6 +105,42 @@ void sphere_camera(viz::LineDrawing& dr, const V3d& pole) {
     dr.focal_point = {0, 0, 0};
     dr.view_up = pt(pole);
     dr.view_angle_deg = 24;
+    return dir * 6.0;
+}
+
+/// The parts of a polyline on the unit sphere that a camera at `eye` sees clearly: at least
+/// `margin` (radians) inside the limb, where x · ê = 1/|eye|. Near the limb the surface turns
+/// away from the camera, so a tube of radius r lifted to radius ρ still shows beside the
+/// silhouette until cos(margin) ρ + r ≤ 1: the arcs end there instead of poking out.
+std::vector<std::vector<V3d>> visible_runs(const std::vector<V3d>& arc, const V3d& eye, double margin) {
+    const double limb_angle = std::acos(1.0 / eye.length());
+    const double cos_max = std::cos(limb_angle - margin);
+    const V3d e = eye.normalized();
+    const auto visible = [&](const V3d& x) { return x.normalized().dot(e) > cos_max; };
+    // The point between a and b (on the sphere) where the line of sight grazes it.
+    const auto limb = [&](V3d a, V3d b) {
+        for (int i = 0; i < 40; ++i) {
+            const V3d m = (a + b).normalized();
+            (visible(m) == visible(a) ? a : b) = m;
+        }
+        return (a + b).normalized();
+    };
+    std::vector<std::vector<V3d>> runs;
+    std::vector<V3d> run;
+    for (size_t i = 0; i < arc.size(); ++i) {
+        const bool v = visible(arc[i]);
+        if (i > 0 && v != visible(arc[i - 1])) {
+            const V3d edge = limb(arc[i - 1], arc[i]);
+            run.push_back(edge);
+            if (!v) {
+                runs.push_back(std::move(run));
+                run.clear();
+            }
+        }
+        if (v) run.push_back(arc[i]);
+    }
+    if (run.size() > 1) runs.push_back(std::move(run));
+    return runs;
 }
 
 void write_drawing(const viz::RgbImage& img, const std::string& path, const std::string& caption) {
@@ -139,18 +176,21 @@ std::vector<Written> paper_fig2(const FiguresOptions& o) {
     {  // Fig. 2b: pushed out to the sphere.
         viz::LineDrawing dr;
         dr.width = dr.height = o.drawing_px;
-        sphere_camera(dr, pole);
+        const V3d eye = sphere_camera(dr, pole);
+        const double lift = 1.004;  // the arcs' tubes sit just above the sphere
         for (size_t f = 0; f < d.faces.size(); ++f) {
             auto p = face_patch(d, int(f), 16, [](const V3d& x) { return pt(x.normalized()); });
             p.colour = face_colour(int(f), pole_face);
             dr.patches.push_back(std::move(p));
         }
         for (const auto& e : d.edges) {
-            viz::LineDrawing::Polyline l;
-            for (const V3d& x : geometry::great_arc(d.vertices[size_t(e[0])], d.vertices[size_t(e[1])], 48))
-                l.points.push_back(pt(x * 1.004));
-            l.radius = tube;
-            dr.lines.push_back(std::move(l));
+            const auto arc = geometry::great_arc(d.vertices[size_t(e[0])], d.vertices[size_t(e[1])], 48);
+            for (const auto& run : visible_runs(arc, eye, std::acos((1 - tube) / lift))) {
+                viz::LineDrawing::Polyline l;
+                for (const V3d& x : run) l.points.push_back(pt(x * lift));
+                l.radius = tube;
+                dr.lines.push_back(std::move(l));
+            }
         }
         dr.markers.push_back({pt(pole * 1.01), 0.035, {0.8, 0.1, 0.1}});
         const std::string cap =
