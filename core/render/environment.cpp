@@ -133,24 +133,16 @@ public:
 private:
     /// The floor's brightness at p relative to its mean: boards 0.3 wide running front to back,
     /// 2.4 long with staggered joints, each a shade of its own (0.85–1.15, from a hash of the
-    /// board) with a faint grain along it — so that the floor, in view and in the films, reads as
-    /// a floor and shows the perspective. No dark gaps: their thin high-contrast lines would send
-    /// most floor pixels to the anti-aliasing's refinement.
+    /// board) — so that the floor, in view and in the films, reads as a floor and shows the
+    /// perspective (a few operations per lookup: a grain of sines cost 5 % of a render). No dark gaps: their thin
+    /// high-contrast lines would send most floor pixels to the anti-aliasing's refinement.
     static double floorboard(const V3d& p) {
         constexpr double width = 0.3, length = 2.4;
-        const double bx = p.x / width;
-        const double column = std::floor(bx);
+        const auto column = static_cast<std::int64_t>(std::floor(p.x / width));
         // Joints staggered by a third of a board from one column to the next.
-        const double bz = p.z / length + std::fmod(column * (1.0 / 3.0), 1.0);
-        const double row = std::floor(bz);
-        const double fx = (bx - column) * width, fz = (bz - row) * length;
-        const std::uint64_t h = splitmix64(
-            static_cast<std::uint64_t>(static_cast<std::int64_t>(column) * 1000003 + static_cast<std::int64_t>(row)));
-        const double shade = 0.85 + 0.3 * static_cast<double>(h >> 11) * 0x1.0p-53;
-        const double phase = static_cast<double>(h & 1023u) * (2 * std::numbers::pi / 1024);
-        const double grain =
-            1 + 0.05 * std::sin(2 * std::numbers::pi * 9 * (fx / width) + 0.8 * std::sin(1.7 * fz + phase));
-        return shade * grain;
+        const auto row = static_cast<std::int64_t>(std::floor(p.z / length + double(((column % 3) + 3) % 3) / 3.0));
+        const std::uint64_t h = splitmix64(static_cast<std::uint64_t>(column * 1000003 + row));
+        return 0.85 + 0.3 * static_cast<double>(h >> 11) * 0x1.0p-53;
     }
 
     std::uint16_t ceiling_class(const V3d& p) const {

@@ -57,7 +57,7 @@ TEST(Room, LooksUpCeilingLightsFloorWallsAndWindows) {
     EXPECT_EQ(room->lookup(V3d(100, 0, 0), V3d(0, -1, 0)).emitter[0], 3);
 }
 
-// The floor is boards of their own shades (0.85–1.15 with a ±5 % grain), so its mean radiance
+// The floor is boards of their own shades (0.85–1.15), so its mean radiance
 // stays the calibrated floor_radiance: the weights average to 1 over the floor and vary between
 // neighbouring boards.
 TEST(Room, FloorBoardsVaryAroundTheCalibratedMean) {
@@ -75,8 +75,8 @@ TEST(Room, FloorBoardsVaryAroundTheCalibratedMean) {
             sum += e.weight[0], lo = std::min(lo, double(e.weight[0])), hi = std::max(hi, double(e.weight[0]));
         }
     EXPECT_NEAR(sum / (n * n), 1.0, 0.03);
-    EXPECT_GE(lo, 0.85 * 0.95 - 1e-6);
-    EXPECT_LE(hi, 1.15 * 1.05 + 1e-6);
+    EXPECT_GE(lo, 0.85 - 1e-6);
+    EXPECT_LE(hi, 1.15 + 1e-6);
     EXPECT_GT(hi - lo, 0.2);  // the boards differ
 }
 
