@@ -30,7 +30,7 @@ struct ViewOptions {
     std::string cluster, preset, bodies, scheme = "rgb2", schemes, resolution = "auto", field, size = "1200x700",
                                          camera, fov, screenshot, exported, rotate4d, rotate4d_step = "xw:2",
                                          exposure = "auto", dE_max, opacity = "0.35", keys, reference = "direct",
-                                         time_s;
+                                         time_s, up;
     SchemeOptionText scheme_text;
     bool normal_incidence = false, transparent = false, help_overlay = false, quiet = false;
 };
@@ -174,6 +174,14 @@ int run_view(const ViewOptions& o, const CLI::App* sub) {
             st.incoherent_above = format_shortest(*preset->incoherent_above_nm);
     }
     if (!o.bodies.empty()) scene.cluster.bodies = o.bodies;
+    if (!o.up.empty()) {
+        // As render's cluster.up: the axis of a cluster file that points up (Evolver files are
+        // often z-up); named clusters and presets are y-up.
+        if (o.up != "x" && o.up != "y" && o.up != "z") throw Error("--up: '" + o.up + "': expected x, y or z");
+        if (o.up != "y" && (preset || geometry::is_named_cluster(o.cluster)))
+            throw Error("--up: '" + o.up + "': applies only to a cluster file (named clusters and presets are y-up)");
+        scene.cluster.up = o.up[0];
+    }
     if (!o.rotate4d.empty()) scene.cluster.rotate4d_deg = parse_rotate4d(o.rotate4d, scene.cluster.rotate4d_deg);
     if (!o.field.empty())
         scene.thickness = thickness::parse_thickness_params(o.field, "--thickness-field", scene.thickness);
@@ -350,6 +358,7 @@ void register_view(CLI::App& root, Action& chosen) {
                     "a built-in scene instead (cluster, thickness field, camera, film index): "
                     "120cell, hypercube, 5cell, double-bubble, evolver, draining-bubble, draining-double-bubble");
     sub->add_option("--bodies", o->bodies, "bodies CSV of an OFF file (default: NAME.bodies.csv beside it)");
+    sub->add_option("--up", o->up, "a cluster file's axis that points up: x, y (default) or z, as render's cluster.up");
     sub->add_option("--scheme", o->scheme, "the scheme shown in views 3 and 4 (see 'plateau schemes')")
         ->capture_default_str();
     sub->add_option("--schemes", o->schemes, "more schemes for the chart (and for the n/p keys), comma-separated");

@@ -43,6 +43,14 @@ plateau_cli_test(view_screenshot_open_film EXIT 0 STDOUT "catenoid.dmp: 0 bubble
   EXISTS v.png ARGS view ${_ev}/catenoid.dmp --screenshot v.png --size 900x520 --schemes gauss8)
 plateau_view_producer(view_screenshot_open_film)
 plateau_view_check(view_check_open_film view_screenshot_open_film screenshot v.png 900x520)
+# A z-up Evolver file stands up in the view as in render (cluster.up); named clusters are y-up.
+plateau_cli_test(view_up_z_file EXIT 0 STDOUT "catenoid.dmp: 0 bubbles, 1 films.*wrote v.png"
+  EXISTS v.png ARGS view ${_ev}/catenoid.dmp --up z --screenshot v.png --size 900x520)
+plateau_view_producer(view_up_z_file)
+plateau_cli_test(view_up_named_cluster EXIT 2 STDERR "--up: 'z': applies only to a cluster file" NOT_EXISTS v.png
+  ARGS view hypercube --up z --screenshot v.png)
+plateau_cli_test(view_up_bad_axis EXIT 2 STDERR "--up: 'w': expected x, y or z" NOT_EXISTS v.png
+  ARGS view ${_ev}/catenoid.dmp --up w --screenshot v.png)
 
 # --- bad Evolver files: exit 2, the file and line named ---------------------------------------
 set(_head "vertices\n1 0 0 0\n2 1 0 0\n3 0 1 0\nedges\n1 1 2\n2 2 3\n3 3 1\n")
