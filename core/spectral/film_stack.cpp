@@ -2,6 +2,7 @@
 #include "spectral/film_stack.h"
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include "colour/colorimetry.h"
@@ -46,6 +47,35 @@ EmitterColours emitter_colours(const SchemeOptions& opt, std::span<const colour:
     }
     return e;
 }
+
+/// The first film of a ray, held back: one film alone is the scheme's own colour (its film()),
+/// so both accumulators compose only once a second film arrives. Not when the polarisation is
+/// tracked or the ray may terminate early: those need the film's throughput at once.
+struct PendingFirstFilm {
+    bool pending = false;
+    double thickness_nm = 0, cos_i = 1;
+
+    /// True if this film (the ray's first, `films` = 0) is held back instead of composed.
+    bool hold(bool may_defer, int films, double d, double ci) {
+        if (!may_defer || films != 0) return false;
+        pending = true, thickness_nm = d, cos_i = ci;
+        return true;
+    }
+    /// Composes the held film, if any, before the next one.
+    template <class Compose>
+    void release(Compose&& compose) {
+        if (!pending) return;
+        pending = false;
+        compose(thickness_nm, cos_i);
+    }
+    /// The ray's only film as the scheme's own colour, if one is held.
+    template <class Scheme>
+    std::optional<FilmColour> alone(const Scheme& scheme) {
+        if (!pending) return std::nullopt;
+        pending = false;
+        return scheme.film(thickness_nm, cos_i);
+    }
+};
 
 // ---- spectral-path schemes ------------------------------------------------------------------
 
@@ -118,7 +148,8 @@ public:
 
     void begin(std::uint64_t stream) override {
         m_stream = stream;
-        m_prepared = m_terminated = m_pending = false;
+        m_prepared = m_terminated = false;
+        m_first = {};
         m_films = 0;
     }
 
@@ -186,26 +217,18 @@ public:
 
     bool add_film(double thickness_nm, double cos_i) override {
         if (m_terminated) return false;
-        // One film alone is the scheme's own colour (finish()): wait for a second before
-        // composing. Not when the ray may terminate: that needs the film's throughput now.
-        if (!tracked() && m_st.throughput_cutoff == 0 && m_films == 0) {
-            m_pending = true, m_pending_d = thickness_nm, m_pending_ci = cos_i, m_films = 1;
+        if (m_first.hold(!tracked() && m_st.throughput_cutoff == 0, m_films, thickness_nm, cos_i)) {
+            m_films = 1;
             return true;
         }
         prepare();
-        if (m_pending) {
-            m_pending = false;
-            compose_white(m_pending_d, m_pending_ci);
-        }
+        m_first.release([&](double d, double ci) { compose_white(d, ci); });
         ++m_films;
         return compose_white(thickness_nm, cos_i);
     }
 
     FilmColour finish() override {
-        if (m_pending) {
-            m_pending = false;
-            return m_scheme.film(m_pending_d, m_pending_ci);
-        }
+        if (auto alone = m_first.alone(m_scheme)) return *alone;
         prepare();
         FilmColour out;
         const auto& w = m_scheme.weights();
@@ -341,9 +364,9 @@ private:
     std::shared_ptr<const PathTables<Real>> m_t;
     // The ray: its nodes (all, or a stochastic draw), their weights and light tables.
     std::uint64_t m_stream = 0;
-    bool m_prepared = false, m_stochastic = false, m_terminated = false, m_pending = false;
+    bool m_prepared = false, m_stochastic = false, m_terminated = false;
+    PendingFirstFilm m_first;
     int m_films = 0;
-    double m_pending_d = 0, m_pending_ci = 1;
     double m_factor = 1;
     size_t m_N = 0;
     const FilmNodes* m_nodes = nullptr;
@@ -375,7 +398,8 @@ public:
     void begin(std::uint64_t) override {
         m_tau = m_ts = m_tp = RGB(1, 1, 1);
         m_L = m_Lp = RGB(0, 0, 0);
-        m_terminated = m_pending = false;
+        m_terminated = false;
+        m_first = {};
         m_films = 0;
     }
 
@@ -419,24 +443,18 @@ public:
 
     bool add_film(double thickness_nm, double cos_i) override {
         if (m_terminated) return false;
-        // One film alone is the scheme's own colour (finish()), without a round trip through RGB.
-        if (!tracked() && m_st.throughput_cutoff == 0 && m_films == 0) {
-            m_pending = true, m_pending_d = thickness_nm, m_pending_ci = cos_i, m_films = 1;
+        // One film alone is the scheme's own colour, without a round trip through RGB.
+        if (m_first.hold(!tracked() && m_st.throughput_cutoff == 0, m_films, thickness_nm, cos_i)) {
+            m_films = 1;
             return true;
         }
-        if (m_pending) {
-            m_pending = false;
-            compose_white(m_pending_d, m_pending_ci);
-        }
+        m_first.release([&](double d, double ci) { compose_white(d, ci); });
         ++m_films;
         return compose_white(thickness_nm, cos_i);
     }
 
     FilmColour finish() override {
-        if (m_pending) {
-            m_pending = false;
-            return m_scheme.film(m_pending_d, m_pending_ci);
-        }
+        if (auto alone = m_first.alone(m_scheme)) return *alone;
         if (tracked()) return {m_scheme.from_rgb((m_L + m_Lp) * 0.5), m_scheme.from_rgb((m_ts + m_tp) * 0.5)};
         return {m_scheme.from_rgb(m_L), m_scheme.from_rgb(m_tau)};
     }
@@ -483,9 +501,9 @@ private:
     StackSettings m_st;
     std::shared_ptr<const RgbTables> m_t;
     RGB m_tau, m_ts, m_tp, m_L, m_Lp;
-    bool m_terminated = false, m_pending = false;
+    bool m_terminated = false;
+    PendingFirstFilm m_first;
     int m_films = 0;
-    double m_pending_d = 0, m_pending_ci = 1;
 };
 
 }  // namespace
