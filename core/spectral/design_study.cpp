@@ -32,25 +32,6 @@ int next_n(int n) { return n < 64 ? n + 1 : n < 128 ? n + 2 : n + 4; }
 
 }  // namespace
 
-DesignSpec design_spec_of(const DesignedSet& set) {
-    DesignSpec s;
-    s.nodes = static_cast<int>(set.nodes_nm.size());
-    s.thickness_min_nm = set.thickness_min_nm;
-    s.thickness_max_nm = set.thickness_max_nm;
-    s.angle_min_deg = set.angle_min_deg;
-    s.angle_max_deg = std::min(set.angle_max_deg, 89.0);
-    s.thickness_step_nm = set.thickness_step_nm;
-    s.angle_step_deg = set.angle_step_deg;
-    s.min_spacing_nm = set.min_spacing_nm;
-    s.weight_bound = set.weight_bound;
-    s.percentile = set.percentile;
-    s.seed = set.seed;
-    s.options.illuminant = colour::Illuminant::parse(set.illuminant);
-    s.options.observer = colour::parse_observer(set.observer);
-    s.options.ior = optics::IorModel::parse(set.ior);
-    return s;
-}
-
 // ---- the minimal-N curve ------------------------------------------------------------------
 
 CurveResult run_design_curve(const CurveConfig& c, const DesignProgress& progress, const CurveRangeDone& range_done) {

@@ -95,7 +95,4 @@ ValidationResult validate_designed_set(const std::string& spec, double target, c
 std::string validation_json(const ValidationResult& result);
 std::string validation_text(const ValidationResult& result);
 
-/// The DesignSpec a designed set was made with (range, grid, options) under its own settings.
-DesignSpec design_spec_of(const DesignedSet& set);
-
 }  // namespace plateau::spectral

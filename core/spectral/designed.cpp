@@ -269,6 +269,25 @@ DesignedSet load_designed_set(std::string_view spec, std::string_view what) {
     return parse_designed_set(read_file(source, what, "designed:" + source), source);
 }
 
+DesignSpec design_spec_of(const DesignedSet& set) {
+    DesignSpec s;
+    s.nodes = static_cast<int>(set.nodes_nm.size());
+    s.thickness_min_nm = set.thickness_min_nm;
+    s.thickness_max_nm = set.thickness_max_nm;
+    s.angle_min_deg = set.angle_min_deg;
+    s.angle_max_deg = std::min(set.angle_max_deg, 89.0);
+    s.thickness_step_nm = set.thickness_step_nm;
+    s.angle_step_deg = set.angle_step_deg;
+    s.min_spacing_nm = set.min_spacing_nm;
+    s.weight_bound = set.weight_bound;
+    s.percentile = set.percentile;
+    s.seed = set.seed;
+    s.options.illuminant = colour::Illuminant::parse(set.illuminant);
+    s.options.observer = colour::parse_observer(set.observer);
+    s.options.ior = optics::IorModel::parse(set.ior);
+    return s;
+}
+
 std::vector<XYZ> DesignedScheme::weights_for(const SchemeOptions& o, const DesignedSet& set, bool& refitted) {
     const bool same = colour::Illuminant::parse(set.illuminant).name() == o.illuminant.name() &&
                       colour::parse_observer(set.observer) == o.observer;
@@ -282,22 +301,15 @@ std::vector<XYZ> DesignedScheme::weights_for(const SchemeOptions& o, const Desig
                       format_g17(set.thickness_min_nm) + ":" + format_g17(set.thickness_max_nm) + "|" +
                       format_g17(set.angle_min_deg) + ":" + format_g17(set.angle_max_deg) + "|" +
                       format_g17(set.thickness_step_nm) + "|" + format_g17(set.angle_step_deg) + "|" +
-                      format_g17(set.weight_bound);
+                      format_g17(set.weight_bound) + "|" + format_g17(set.percentile);
     for (double l : set.nodes_nm) {
         key += ',';
         key += format_g17(l);
     }
     std::lock_guard<std::mutex> lock(mutex);
     if (auto it = cache.find(key); it != cache.end()) return it->second;
-    DesignSpec spec;
-    spec.nodes = static_cast<int>(set.nodes_nm.size());
-    spec.thickness_min_nm = set.thickness_min_nm;
-    spec.thickness_max_nm = set.thickness_max_nm;
-    spec.angle_min_deg = set.angle_min_deg;
-    spec.angle_max_deg = std::min(set.angle_max_deg, 89.0);
-    spec.thickness_step_nm = set.thickness_step_nm;
-    spec.angle_step_deg = set.angle_step_deg;
-    spec.weight_bound = set.weight_bound;
+    // The set's own design (range, grid, criterion) under the requested illuminant and observer.
+    DesignSpec spec = design_spec_of(set);
     spec.options = o;
     spec.options.ior = optics::IorModel::parse(set.ior);
     spec.options.incoherent_above_nm = -1;

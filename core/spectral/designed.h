@@ -61,6 +61,12 @@ struct DesignedSet {
     std::string description, command, plateau_version;
 };
 
+struct DesignSpec;  // spectral/designer.h
+
+/// The DesignSpec a designed set was made with (range, grid, percentile, seed, options) under
+/// its own settings: what a validation re-runs and what a refit under other options starts from.
+DesignSpec design_spec_of(const DesignedSet& set);
+
 /// Parses and validates a designed set (`filename` names it in errors).
 DesignedSet parse_designed_set(const std::string& json_text, const std::string& filename);
 /// The JSON text of a set; parse_designed_set(designed_set_json(s)) gives s back exactly.
