@@ -193,8 +193,12 @@ double render_memory_bytes(int width, int height, const RenderSettings& rs, size
     // The renderer keeps all seven AOV planes while rendering when any is asked for.
     const double channels = 3.0 + (any_aov ? 7.0 : 0.0) + (rs.spectral ? double(spectral_nodes) : 0.0);
     const double pixels = double(width) * double(height);
+    // The anti-aliasing's per-pixel decisions (display Lab and spread, 16 bytes) and, when the
+    // first pass has several samples, its sums kept for the second pass (40 bytes).
+    const bool adaptive = rs.adaptive_spp > rs.samples_per_pixel;
+    const double aa = adaptive ? 16.0 + (rs.samples_per_pixel > 1 ? 40.0 : 0.0) : 0.0;
     // Result + EXR image (+ the gather buffer), then RGB for the EXR, RGB and bytes for the PNG.
-    return pixels * sizeof(float) * (channels * (gathered ? 3.0 : 2.0) + 3.0 + 3.0 + 1.0);
+    return pixels * (sizeof(float) * (channels * (gathered ? 3.0 : 2.0) + 3.0 + 3.0 + 1.0) + aa);
 }
 
 }  // namespace plateau::render
