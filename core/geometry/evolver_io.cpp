@@ -993,7 +993,14 @@ private:
         if (i >= l.toks.size() || l.toks[i].kind != Tok::Num || !l.toks[i].integer)
             fail(l.line, what + ": expected an integer" +
                              (i < l.toks.size() ? ", found '" + printable(l.toks[i].text) + "'" : ""));
-        return static_cast<long>(l.toks[i].value);
+        return to_long(l, l.toks[i], what);
+    }
+
+    // An integer token as a long. Element numbers stop far below 1e15 (element_id); a larger
+    // integer names nothing, and one beyond the range of long would not even convert.
+    long to_long(const Line& l, const Tok& t, const std::string& what) const {
+        if (std::fabs(t.value) > 1e15) fail(l.line, what + ": number " + printable(t.text) + " is too large");
+        return static_cast<long>(t.value);
     }
 
     void keyword(const Line& l, const std::string& w, std::string& block) {
@@ -1163,7 +1170,7 @@ private:
     std::string key_of(const Tok& t, const Line& l) const {
         if (t.kind != Tok::Num || !t.integer)
             fail(l.line, "expected a number or a name, found '" + printable(t.text) + "'");
-        return std::to_string(static_cast<long>(t.value));
+        return std::to_string(to_long(l, t, "name"));
     }
     void note_once(const std::string& n) {
         if (std::find(m_facts.notes.begin(), m_facts.notes.end(), n) == m_facts.notes.end()) m_facts.notes.push_back(n);
@@ -1369,7 +1376,7 @@ private:
             if (t.kind == Tok::Comma) continue;
             if (t.kind != Tok::Num) break;
             if (!t.integer || t.value < 1) fail(l.line, what + ": '" + printable(t.text) + "' is not a vertex number");
-            vs.push_back(static_cast<long>(t.value));
+            vs.push_back(to_long(l, t, what));
         }
         if (vs.size() < 2)
             fail(l.line, what + ": expected its two vertices, found " + std::to_string(vs.size()) +
@@ -1402,7 +1409,7 @@ private:
             if (!t.integer || t.value == 0)
                 fail(l.line,
                      what + ": '" + printable(t.text) + "' is not a" + (m_simplex ? " vertex" : "n edge") + " number");
-            f.loop.push_back(static_cast<long>(t.value));
+            f.loop.push_back(to_long(l, t, what));
         }
         for (size_t k = i; k + 1 < l.toks.size(); ++k)
             if (l.toks[k].kind == Tok::Ident && (l.toks[k].text == "tension" || l.toks[k].text == "density") &&
@@ -1457,7 +1464,7 @@ private:
             if (t.kind == Tok::Comma) continue;
             if (t.kind != Tok::Num) break;
             if (!t.integer || t.value == 0) fail(l.line, what + ": '" + printable(t.text) + "' is not a face number");
-            b.faces.push_back(static_cast<long>(t.value));
+            b.faces.push_back(to_long(l, t, what));
         }
         if (b.faces.empty())
             fail(l.line,

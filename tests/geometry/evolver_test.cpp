@@ -346,6 +346,12 @@ TEST(EvolverFile, MalformedFilesNameTheFileAndLine) {
     EXPECT_EQ(err(head + "edges\n1 1 2\n2 2 9\n"), "bad.fe:8: edge 2: vertex 9 is not defined");
     EXPECT_EQ(err(head + edges + "faces\n1 1 2 7\n"), "bad.fe:11: face 1: edge 7 is not defined");
     EXPECT_EQ(err(head + edges + "faces\n1 1 2 3\nbodies\n1 1 2\n"), "bad.fe:13: body 1: face 2 is not defined");
+    // Element numbers beyond any element (and beyond the range of long, found by fuzzing).
+    const std::string huge = "99999999999999999999";
+    EXPECT_EQ(err(head + "edges\n1 1 " + huge + "\n"), "bad.fe:7: edge 1: number " + huge + " is too large");
+    EXPECT_EQ(err(head + edges + "faces\n1 1 2 " + huge + "\n"), "bad.fe:11: face 1: number " + huge + " is too large");
+    EXPECT_EQ(err(head + edges + "faces\n1 1 2 3\nbodies\n1 -" + huge + "\n"),
+              "bad.fe:13: body 1: number -" + huge + " is too large");
     // A face loop that does not close.
     EXPECT_EQ(err(head + edges + "faces\n1 1 -2 3\n"),
               "bad.fe:11: face 1: the edge loop does not close: edge 1 ends at vertex 2 but the next edge -2 starts at "
