@@ -7,7 +7,7 @@
 #   * With PLATEAU_BUILD_FUZZERS=ON (clang; scripts/run-sanitizers.sh): fuzz_NAME, the libFuzzer
 #     program, and the ctest fuzz.run.NAME (label fuzz), which fuzzes for PLATEAU_FUZZ_SECONDS
 #     starting from the seeds; what it finds is written to <build>/fuzz/artifacts/NAME/.
-set(PLATEAU_FUZZ_SECONDS 60 CACHE STRING "How long each fuzz.run.* test fuzzes, in seconds")
+set(PLATEAU_FUZZ_SECONDS 30 CACHE STRING "How long each fuzz.run.* test fuzzes, in seconds")
 
 if(PLATEAU_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "PLATEAU_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")

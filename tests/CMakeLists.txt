@@ -9,6 +9,15 @@ function(plateau_add_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
+# The sanitizer job preloads this library into its tests (support/keep_libraries_loaded.c). It is
+# not instrumented: it is also preloaded into the programs the tests start (sh, mpirun, Xvfb).
+if(PLATEAU_SANITIZE)
+  add_library(plateau_keep_libraries_loaded SHARED support/keep_libraries_loaded.c)
+  target_compile_options(plateau_keep_libraries_loaded PRIVATE -fno-sanitize=all)
+  target_link_options(plateau_keep_libraries_loaded PRIVATE -fno-sanitize=all)
+  set_target_properties(plateau_keep_libraries_loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+endif()
+
 plateau_add_test_suite(test_common common/parse_test.cpp common/json_reader_test.cpp common/statistics_test.cpp)
 plateau_add_test_suite(test_optics optics/thin_film_test.cpp optics/film_model_test.cpp optics/ior_test.cpp
   optics/stress_test.cpp)

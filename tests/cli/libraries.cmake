@@ -63,4 +63,7 @@ if(PLATEAU_WITH_MPI AND PLATEAU_MPIEXEC)
     LAUNCH ${PLATEAU_MPIEXEC} -np 1
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     ARGS render --preset hypercube --size 320x180 --quiet --set output.png= --out .)
+  # The slow unwinder under LeakSanitizer, as for the MPI tests (mpi.cmake).
+  set_property(TEST libraries.render_under_mpirun APPEND PROPERTY ENVIRONMENT_MODIFICATION
+               "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
 endif()

@@ -31,20 +31,23 @@ set_tests_properties(mpi.failing_rank_exit_status PROPERTIES ENVIRONMENT "${_mpi
 
 # A short swirl of the 120-cell (a fast check): 48 frames at 480x270, PNG only,
 # frames split across 2 ranks (rank 1 renders the even frames); the first three frames equal a
-# single-process render of them (a frame depends only on its number).
+# single-process render of them (a frame depends only on its number). Label long: under the
+# sanitizers the 48 frames keep both cores of a 2-core machine busy for about 4 minutes (more
+# than 10 on a busy one, hence the time limit), so scripts/run-sanitizers.sh leaves these tests
+# out unless PLATEAU_SANITIZER_LONG=1; the release run always has them.
 set(_swirl render --preset 120cell --size 480x270 --quiet --frames 48 --rotate4d-per-frame xw:0.75,yw:0.5 --drift 0.002
   --set output.exr= --set render.threads=1)
 add_test(NAME mpi.swirl_48_frames_np2 COMMAND ${PLATEAU_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:plateau> ${_swirl} --out ${_mpidir}/swirl2 --overwrite)
 set_tests_properties(mpi.swirl_48_frames_np2 PROPERTIES ENVIRONMENT "${_mpienv}" PASS_REGULAR_EXPRESSION "done: 48 frames"
-  FIXTURES_SETUP mpi_swirl2 LABELS mpi TIMEOUT 600)
+  FIXTURES_SETUP mpi_swirl2 LABELS "mpi;long" TIMEOUT 1800)
 string(REPLACE "--frames;48" "--frames;3" _swirl3 "${_swirl}")
 add_test(NAME mpi.swirl_first_frames_np1 COMMAND $<TARGET_FILE:plateau> ${_swirl3} --out ${_mpidir}/swirl1 --overwrite)
-set_tests_properties(mpi.swirl_first_frames_np1 PROPERTIES FIXTURES_SETUP mpi_swirl1 LABELS mpi TIMEOUT 600)
+set_tests_properties(mpi.swirl_first_frames_np1 PROPERTIES FIXTURES_SETUP mpi_swirl1 LABELS "mpi;long" TIMEOUT 600)
 if(PLATEAU_IDIFF)
   foreach(f 0001 0002 0003)
     add_test(NAME mpi.swirl_frame_${f}_identical COMMAND ${PLATEAU_IDIFF} -fail 0 -warn 0
       ${_mpidir}/swirl1/120cell.${f}.png ${_mpidir}/swirl2/120cell.${f}.png)
-    set_tests_properties(mpi.swirl_frame_${f}_identical PROPERTIES FIXTURES_REQUIRED "mpi_swirl1;mpi_swirl2" LABELS mpi)
+    set_tests_properties(mpi.swirl_frame_${f}_identical PROPERTIES FIXTURES_REQUIRED "mpi_swirl1;mpi_swirl2" LABELS "mpi;long")
   endforeach()
 endif()
 
@@ -79,3 +82,20 @@ if(PLATEAU_IDIFF)
     ${_mpidir}/np1/hypercube.exr ${_mpidir}/pieces/np2/hypercube.exr)
   set_tests_properties(mpi.bit_identical_small_pieces PROPERTIES FIXTURES_REQUIRED "mpi_np1;mpi_pieces" LABELS mpi)
 endif()
+
+# Under LeakSanitizer (scripts/run-sanitizers.sh) the MPI tests unwind every allocation with the
+# slow unwinder: Open MPI and its components are built without frame pointers, so the fast
+# unwinder stops after one frame, inside the library, and a block Open MPI keeps until exit (the
+# PMIx and ORTE state of MPI_Init, strings of MPI_Finalize) had no frame that scripts/lsan.supp
+# could name. The slow stacks reach libmpi / libopen-rte / libopen-pal (MPI_Init, MPI_Finalize),
+# which the suppressions name, and Plateau's own frames. Not for every test: under Mesa's JIT
+# (llvmpipe registers its code's unwind tables) the slow unwinder deadlocks in libgcc.
+# Several of these tests pass on a regular expression of their output, which ignores the exit
+# status; a sanitizer report fails them explicitly.
+get_property(_cli_tests DIRECTORY PROPERTY TESTS)
+foreach(_t IN LISTS _cli_tests)
+  if(_t MATCHES "^mpi\\.")
+    set_property(TEST ${_t} APPEND PROPERTY ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+    set_property(TEST ${_t} PROPERTY FAIL_REGULAR_EXPRESSION "ERROR: [A-Za-z]+Sanitizer|runtime error: ")
+  endif()
+endforeach()
