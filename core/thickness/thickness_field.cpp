@@ -42,16 +42,30 @@ inline double grad(std::uint32_t h, double x, double y, double z) {
 inline double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
 inline double lerp(double t, double a, double b) { return a + t * (b - a); }
 
-/// 3D gradient noise, about [−1, 1]; 0 at lattice points.
-double gradient_noise(double x, double y, double z, std::uint32_t seed) {
+/// The lattice cell of a point: its integer corner, the offsets inside it and their fades.
+struct LatticeCell {
+    std::uint32_t X, Y, Z;
+    double x, y, z;  // offsets from the corner, in [0, 1)
+    double u, v, w;  // their fades
+};
+
+LatticeCell lattice_cell(double x, double y, double z) {
     const double fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
-    const auto X = static_cast<std::uint32_t>(static_cast<std::int64_t>(fx));
-    const auto Y = static_cast<std::uint32_t>(static_cast<std::int64_t>(fy));
-    const auto Z = static_cast<std::uint32_t>(static_cast<std::int64_t>(fz));
-    x -= fx;
-    y -= fy;
-    z -= fz;
-    const double u = fade(x), v = fade(y), w = fade(z);
+    LatticeCell c;
+    c.X = static_cast<std::uint32_t>(static_cast<std::int64_t>(fx));
+    c.Y = static_cast<std::uint32_t>(static_cast<std::int64_t>(fy));
+    c.Z = static_cast<std::uint32_t>(static_cast<std::int64_t>(fz));
+    c.x = x - fx;
+    c.y = y - fy;
+    c.z = z - fz;
+    c.u = fade(c.x), c.v = fade(c.y), c.w = fade(c.z);
+    return c;
+}
+
+/// Gradient noise in a cell for one seed: the eight corners' gradients, blended trilinearly.
+double cell_noise(const LatticeCell& c, std::uint32_t seed) {
+    const std::uint32_t X = c.X, Y = c.Y, Z = c.Z;
+    const double x = c.x, y = c.y, z = c.z;
     const double n000 = grad(hash(X, Y, Z, seed), x, y, z);
     const double n100 = grad(hash(X + 1, Y, Z, seed), x - 1, y, z);
     const double n010 = grad(hash(X, Y + 1, Z, seed), x, y - 1, z);
@@ -60,34 +74,13 @@ double gradient_noise(double x, double y, double z, std::uint32_t seed) {
     const double n101 = grad(hash(X + 1, Y, Z + 1, seed), x - 1, y, z - 1);
     const double n011 = grad(hash(X, Y + 1, Z + 1, seed), x, y - 1, z - 1);
     const double n111 = grad(hash(X + 1, Y + 1, Z + 1, seed), x - 1, y - 1, z - 1);
-    return lerp(w, lerp(v, lerp(u, n000, n100), lerp(u, n010, n110)),
-                lerp(v, lerp(u, n001, n101), lerp(u, n011, n111)));
+    return lerp(c.w, lerp(c.v, lerp(c.u, n000, n100), lerp(c.u, n010, n110)),
+                lerp(c.v, lerp(c.u, n001, n101), lerp(c.u, n011, n111)));
 }
 
-/// Three gradient noises at one point with three seeds (the domain warp): the lattice cell, its
-/// fades and offsets are shared; each value is bit-identical to gradient_noise with that seed.
-void gradient_noise3(double x, double y, double z, const std::uint32_t seed[3], double out[3]) {
-    const double fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
-    const auto X = static_cast<std::uint32_t>(static_cast<std::int64_t>(fx));
-    const auto Y = static_cast<std::uint32_t>(static_cast<std::int64_t>(fy));
-    const auto Z = static_cast<std::uint32_t>(static_cast<std::int64_t>(fz));
-    x -= fx;
-    y -= fy;
-    z -= fz;
-    const double u = fade(x), v = fade(y), w = fade(z);
-    for (int k = 0; k < 3; ++k) {
-        const std::uint32_t sd = seed[k];
-        const double n000 = grad(hash(X, Y, Z, sd), x, y, z);
-        const double n100 = grad(hash(X + 1, Y, Z, sd), x - 1, y, z);
-        const double n010 = grad(hash(X, Y + 1, Z, sd), x, y - 1, z);
-        const double n110 = grad(hash(X + 1, Y + 1, Z, sd), x - 1, y - 1, z);
-        const double n001 = grad(hash(X, Y, Z + 1, sd), x, y, z - 1);
-        const double n101 = grad(hash(X + 1, Y, Z + 1, sd), x - 1, y, z - 1);
-        const double n011 = grad(hash(X, Y + 1, Z + 1, sd), x, y - 1, z - 1);
-        const double n111 = grad(hash(X + 1, Y + 1, Z + 1, sd), x - 1, y - 1, z - 1);
-        out[k] = lerp(w, lerp(v, lerp(u, n000, n100), lerp(u, n010, n110)),
-                      lerp(v, lerp(u, n001, n101), lerp(u, n011, n111)));
-    }
+/// 3D gradient noise, about [−1, 1]; 0 at lattice points.
+double gradient_noise(double x, double y, double z, std::uint32_t seed) {
+    return cell_noise(lattice_cell(x, y, z), seed);
 }
 
 [[noreturn]] void bad(std::string_view what, const std::string& key, const std::string& value, const std::string& why) {
@@ -200,12 +193,13 @@ double ThicknessField::noise(int film_id, const Vec3& p, const BubbleFrame& fram
     const double f = m_p.frequency, fh = m_p.frequency / m_p.anisotropy;
     double x = fh * d.dot(m_h1), y = f * d.dot(m_p.up), z = fh * d.dot(m_h2);
     if (m_p.warp > 0) {
-        const std::uint32_t seeds[3] = {s1 ^ 0xA511E9B3u, s1 ^ 0x63D83595u, s1 ^ 0x1B873593u};
-        double wv[3];
-        gradient_noise3(x, y, z, seeds, wv);
-        x += m_p.warp * wv[0];
-        y += m_p.warp * wv[1];
-        z += m_p.warp * wv[2];
+        // Three noises at one point: one lattice cell for all three seeds.
+        const LatticeCell cell = lattice_cell(x, y, z);
+        const double wx = cell_noise(cell, s1 ^ 0xA511E9B3u), wy = cell_noise(cell, s1 ^ 0x63D83595u),
+                     wz = cell_noise(cell, s1 ^ 0x1B873593u);
+        x += m_p.warp * wx;
+        y += m_p.warp * wy;
+        z += m_p.warp * wz;
     }
     double sum = 0, amp = 1, freq = 1;
     for (int o = 0; o < m_p.octaves; ++o) {
