@@ -156,20 +156,37 @@ TEST(Renderer, IsBitIdenticalForAnyThreadCount) {
     }
 }
 
+// Two films seen low over the horizon (a hard edge of the sky), their thickness varying fast:
+// some pixels need anti-aliasing, most do not.
+struct HorizonScene {
+    HorizonScene() = default;
+    HorizonScene(const HorizonScene&) = delete;  // the tracer and the scene point at members
+    static Planes two_planes() {
+        Planes p;
+        p.z = {0, -0.5};
+        return p;
+    }
+    Planes planes = two_planes();
+    RayTracer tracer{&planes, nullptr};
+    HalfSky sky;
+    FilmScene scene{&tracer, &sky, [](int f, const V3d& p) { return 200 + 300 * f + 100 * std::sin(9 * p.x + p.y); }};
+    CameraSettings cam = [] {
+        CameraSettings c;
+        c.position = V3d(0.3, -2, 0.4);
+        c.look_at = V3d(0, 0, 0);
+        c.up = V3d(0, 0, 1);
+        c.fov_deg = 60;
+        c.width = 50, c.height = 37;
+        return c;
+    }();
+};
+
 // Anti-aliasing (render/pixel_samples.h): the adaptive pass decides from first-pass values only,
 // so splitting the image into tiles across ranks renders every pixel the same.
 TEST(AntiAliasing, AdaptiveImageIsBitIdenticalForAnyTileSplit) {
-    Planes planes;
-    planes.z = {0, -0.5};
-    RayTracer tracer(&planes, nullptr);
-    HalfSky sky;
-    FilmScene scene{&tracer, &sky, [](int f, const V3d& p) { return 200 + 300 * f + 100 * std::sin(9 * p.x + p.y); }};
-    CameraSettings cam;
-    cam.position = V3d(0.3, -2, 0.4);  // the horizon (a hard edge of the sky) crosses the image
-    cam.look_at = V3d(0, 0, 0);
-    cam.up = V3d(0, 0, 1);
-    cam.fov_deg = 60;
-    cam.width = 50, cam.height = 37;
+    const HorizonScene h;
+    const FilmScene& scene = h.scene;
+    const CameraSettings& cam = h.cam;
     auto s = spectral::make_scheme("uniform8", {});
     // The defaults (the centre, refined to 16), two steps (4, then 16), and a 2-sample first pass.
     RenderSettings dflt, stepped, two;
@@ -196,22 +213,13 @@ TEST(AntiAliasing, AdaptiveImageIsBitIdenticalForAnyTileSplit) {
 }
 
 // With one first-pass sample a pixel the adaptive test leaves alone is exactly its centre (the
-// image without anti-aliasing), and a refined one is the mean of adaptive_spp filter samples:
-// with a box filter and a uniform sky every sample sees the same radiance, so it equals the
-// centre too (to float rounding of the sum); with two steps at most as many pixels go to the
-// maximum as were refined.
+// image without anti-aliasing); every refined pixel takes adaptive_spp samples when there is no
+// step; with two steps the same pixels are refined, at most as many go to the maximum, and
+// fewer rays are traced.
 TEST(AntiAliasing, UnrefinedPixelsAreTheirCentresAndStepsRefineNoMore) {
-    Planes planes;
-    planes.z = {0, -0.5};
-    RayTracer tracer(&planes, nullptr);
-    HalfSky sky;
-    FilmScene scene{&tracer, &sky, [](int f, const V3d& p) { return 200 + 300 * f + 100 * std::sin(9 * p.x + p.y); }};
-    CameraSettings cam;
-    cam.position = V3d(0.3, -2, 0.4);
-    cam.look_at = V3d(0, 0, 0);
-    cam.up = V3d(0, 0, 1);
-    cam.fov_deg = 60;
-    cam.width = 50, cam.height = 37;
+    const HorizonScene h;
+    const FilmScene& scene = h.scene;
+    const CameraSettings& cam = h.cam;
     auto s = spectral::make_scheme("uniform8", {});
     RenderSettings dflt, centres, stepped;
     centres.adaptive_spp = 0;
