@@ -280,7 +280,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     // first pass has several samples keeps its sums for pass 2 to add to.
     std::vector<Decision> decisions(adaptive ? npix : 0);
     std::vector<Acc> kept(adaptive && !centre_first ? npix : 0);
-    std::atomic<long long> refined{0}, refined_more{0};
+    std::atomic<long long> refined{0}, refined_to_max{0};
     const auto pass1 = [&](const tbb::blocked_range<long>& range) {
         Scratch& s = scratch.local();
         if (!s.stack) s.stack = stack->clone();
@@ -339,19 +339,18 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                     if (spec) std::fill(spec, spec + N, 0.0f);
                 } else
                     acc = kept[p], have = n0;
+                bool to_max = true;
                 if (step) {
                     // The pixel's own first `step` filter samples decide whether it goes on.
-                    Acc part;
-                    sample_pixel(s, p, have, step - have, part, spec, false, s.counters, false, true);
-                    for (int c = 0; c < 3; ++c) acc.xyz[c] += part.xyz[c];
-                    acc.w += part.w;
+                    acc.spread = 0;
+                    sample_pixel(s, p, have, step - have, acc, spec, false, s.counters, false, true);
                     have = step;
-                    if (part.spread > rs.adaptive_threshold) {
-                        sample_pixel(s, p, have, rs.adaptive_spp - have, acc, spec, false, s.counters);
-                        refined_more.fetch_add(1, std::memory_order_relaxed);
-                    }
-                } else
+                    to_max = acc.spread > rs.adaptive_threshold;
+                }
+                if (to_max) {
                     sample_pixel(s, p, have, rs.adaptive_spp - have, acc, spec, false, s.counters);
+                    refined_to_max.fetch_add(1, std::memory_order_relaxed);
+                }
                 refined.fetch_add(1, std::memory_order_relaxed);
                 store(p, acc, spec);
             });
@@ -364,7 +363,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     progress.finish();
     res.timings.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     res.timings.refined_pixels = refined.load();
-    res.timings.refined_to_max = step ? refined_more.load() : refined.load();
+    res.timings.refined_to_max = refined_to_max.load();
     for (const Scratch& s : scratch) {
         res.timings.rays += s.counters.rays;
         res.timings.film_hits += s.counters.hits;
