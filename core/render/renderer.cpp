@@ -151,7 +151,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     // samples (a stratified Sobol prefix); from n0 > 1 it keeps its first pass and adds to it.
     // With adaptive_step S (n0 < S < adaptive_spp) refinement stops at S samples unless those
     // differ from each other by more than the threshold.
-    const int step = rs.adaptive_step > n0 && rs.adaptive_step < rs.adaptive_spp ? rs.adaptive_step : 0;
+    const int step = rs.active_adaptive_step();
     Progress progress("render " + scheme.name(),
                       (ntiles + rs.tile_ranks - 1 - rs.tile_rank) / rs.tile_ranks * (adaptive ? 2 : 1), rs.progress);
     tbb::enumerable_thread_specific<Scratch> scratch;

@@ -68,6 +68,10 @@ struct RenderSettings {
     int adaptive_spp = 16;
     int adaptive_step = 0;
     double adaptive_threshold = 12.0;
+    /// adaptive_step when it is in use (between spp and adaptive_spp), else 0.
+    int active_adaptive_step() const {
+        return adaptive_step > samples_per_pixel && adaptive_step < adaptive_spp ? adaptive_step : 0;
+    }
     int threads = 0;  ///< 0 = all cores
     std::uint64_t seed = 1;
     int max_hits = 256;

@@ -230,9 +230,7 @@ std::vector<io::ImageAttribute> render_metadata(const SceneSettings& s, const Re
         {"plateau:adaptive_spp",
          rs.adaptive_spp > rs.samples_per_pixel
              ? std::to_string(rs.adaptive_spp) + " where display dE*ab > " + format_shortest(rs.adaptive_threshold) +
-                   (rs.adaptive_step > rs.samples_per_pixel && rs.adaptive_step < rs.adaptive_spp
-                        ? ", in steps of " + std::to_string(rs.adaptive_step)
-                        : std::string()) +
+                   (rs.active_adaptive_step() ? ", in steps of " + std::to_string(rs.adaptive_step) : std::string()) +
                    " (" + std::to_string(r.timings.refined_pixels) + " pixels, " +
                    std::to_string(r.timings.refined_to_max) + " to the maximum)"
              : std::string("off")},

@@ -217,8 +217,7 @@ void parse_render(JsonObject o, SceneSettings& s) {
     r.adaptive_spp = int(o.get_int("adaptive_spp", r.adaptive_spp, 0, limits::kMaxSamplesPerPixel));
     r.adaptive_step = int(o.get_int("adaptive_step", r.adaptive_step, 0, limits::kMaxSamplesPerPixel));
     r.adaptive_threshold = o.get_number("adaptive_threshold", r.adaptive_threshold, 0, 1000);
-    if (r.adaptive_step != 0 && r.adaptive_spp > r.samples_per_pixel &&
-        !(r.adaptive_step > r.samples_per_pixel && r.adaptive_step < r.adaptive_spp))
+    if (r.adaptive_step != 0 && r.adaptive_spp > r.samples_per_pixel && !r.active_adaptive_step())
         o.fail("adaptive_step", std::to_string(r.adaptive_step) + ": must lie between render.spp (" +
                                     std::to_string(r.samples_per_pixel) + ") and render.adaptive_spp (" +
                                     std::to_string(r.adaptive_spp) + "), or be 0");

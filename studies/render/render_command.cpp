@@ -264,7 +264,7 @@ int run_render(const RenderOptions& o) {
         if (s.render.adaptive_spp > s.render.samples_per_pixel) {
             const double npix = double(r.width) * r.height;
             const auto& rs = s.render;
-            const bool stepped = rs.adaptive_step > rs.samples_per_pixel && rs.adaptive_step < rs.adaptive_spp;
+            const bool stepped = rs.active_adaptive_step() != 0;
             std::printf("  anti-aliasing: %s filter, %d spp, %s%d in %lld pixels (%.1f%%)", rs.filter.name().c_str(),
                         rs.samples_per_pixel, rs.samples_per_pixel == 1 ? "the centre, refined to " : "up to ",
                         stepped ? rs.adaptive_step : rs.adaptive_spp, r.timings.refined_pixels,
