@@ -117,7 +117,7 @@ std::vector<std::vector<V3d>> visible_runs(const std::vector<V3d>& arc, const V3
     const double cos_max = std::cos(limb_angle - margin);
     const V3d e = eye.normalized();
     const auto visible = [&](const V3d& x) { return x.normalized().dot(e) > cos_max; };
-    // The point between a and b (on the sphere) where the line of sight grazes it.
+    // The point between a and b (on the sphere) where the arc crosses that bound.
     const auto limb = [&](V3d a, V3d b) {
         for (int i = 0; i < 40; ++i) {
             const V3d m = (a + b).normalized();
