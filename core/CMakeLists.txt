@@ -102,6 +102,7 @@ add_library(plateau_core SHARED
   geometry/evolver_run.cpp
   geometry/mesh_formats.cpp
   geometry/cluster_factory.cpp
+  thickness/gradient_noise.cpp
   thickness/thickness_field.cpp
   thickness/drainage.cpp
   ${_cie_cpp}

@@ -41,7 +41,8 @@ find_path(PLATEAU_EVOLVER_EXAMPLES cube.fe PATHS /usr/share/doc/evolver/examples
 if(PLATEAU_EVOLVER_EXAMPLES)
   target_compile_definitions(test_geometry PRIVATE PLATEAU_EVOLVER_EXAMPLES="${PLATEAU_EVOLVER_EXAMPLES}")
 endif()
-plateau_add_test_suite(test_thickness thickness/thickness_field_test.cpp thickness/drainage_test.cpp)
+plateau_add_test_suite(test_thickness thickness/thickness_field_test.cpp thickness/drainage_test.cpp
+                       thickness/gradient_noise_test.cpp)
 target_link_libraries(test_thickness PRIVATE TBB::tbb)
 target_link_libraries(test_spectral PRIVATE TBB::tbb)
 

@@ -6,6 +6,7 @@
 #include "common/error.h"
 #include "common/parse.h"
 #include "common/random.h"
+#include "thickness/gradient_noise.h"
 
 namespace plateau::thickness {
 
@@ -14,74 +15,6 @@ namespace {
 /// Standard deviation of one octave of gradient_noise over random points (measured: 0.270 over
 /// 2·10⁵ samples).
 constexpr double kOctaveRms = 0.27;
-
-/// Lattice hash (the "lowbias32" finaliser of C. Wellons, 2018, over a mix of the coordinates).
-inline std::uint32_t hash(std::uint32_t x, std::uint32_t y, std::uint32_t z, std::uint32_t s) {
-    std::uint32_t h = s ^ (x * 0x8da6b343u) ^ (y * 0xd8163841u) ^ (z * 0xcb1ab31fu);
-    h ^= h >> 16;
-    h *= 0x7feb352du;
-    h ^= h >> 15;
-    h *= 0x846ca68bu;
-    h ^= h >> 16;
-    return h;
-}
-
-/// Perlin's improved-noise gradients: the 12 cube-edge directions, 4 of them twice to make 16
-/// (a table lookup instead of the reference's branches, which mispredict on random hashes).
-struct Grad {
-    double x, y, z;
-};
-constexpr Grad kGrad[16] = {{1, 1, 0},  {-1, 1, 0},  {1, -1, 0}, {-1, -1, 0}, {1, 0, 1},  {-1, 0, 1},
-                            {1, 0, -1}, {-1, 0, -1}, {0, 1, 1},  {0, -1, 1},  {0, 1, -1}, {0, -1, -1},
-                            {1, 1, 0},  {0, -1, 1},  {-1, 1, 0}, {0, -1, -1}};
-inline double grad(std::uint32_t h, double x, double y, double z) {
-    const Grad& g = kGrad[h & 15u];
-    return g.x * x + g.y * y + g.z * z;
-}
-
-inline double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
-inline double lerp(double t, double a, double b) { return a + t * (b - a); }
-
-/// The lattice cell of a point: its integer corner, the offsets inside it and their fades.
-struct LatticeCell {
-    std::uint32_t X, Y, Z;
-    double x, y, z;  // offsets from the corner, in [0, 1)
-    double u, v, w;  // their fades
-};
-
-LatticeCell lattice_cell(double x, double y, double z) {
-    const double fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
-    LatticeCell c;
-    c.X = static_cast<std::uint32_t>(static_cast<std::int64_t>(fx));
-    c.Y = static_cast<std::uint32_t>(static_cast<std::int64_t>(fy));
-    c.Z = static_cast<std::uint32_t>(static_cast<std::int64_t>(fz));
-    c.x = x - fx;
-    c.y = y - fy;
-    c.z = z - fz;
-    c.u = fade(c.x), c.v = fade(c.y), c.w = fade(c.z);
-    return c;
-}
-
-/// Gradient noise in a cell for one seed: the eight corners' gradients, blended trilinearly.
-double cell_noise(const LatticeCell& c, std::uint32_t seed) {
-    const std::uint32_t X = c.X, Y = c.Y, Z = c.Z;
-    const double x = c.x, y = c.y, z = c.z;
-    const double n000 = grad(hash(X, Y, Z, seed), x, y, z);
-    const double n100 = grad(hash(X + 1, Y, Z, seed), x - 1, y, z);
-    const double n010 = grad(hash(X, Y + 1, Z, seed), x, y - 1, z);
-    const double n110 = grad(hash(X + 1, Y + 1, Z, seed), x - 1, y - 1, z);
-    const double n001 = grad(hash(X, Y, Z + 1, seed), x, y, z - 1);
-    const double n101 = grad(hash(X + 1, Y, Z + 1, seed), x - 1, y, z - 1);
-    const double n011 = grad(hash(X, Y + 1, Z + 1, seed), x, y - 1, z - 1);
-    const double n111 = grad(hash(X + 1, Y + 1, Z + 1, seed), x - 1, y - 1, z - 1);
-    return lerp(c.w, lerp(c.v, lerp(c.u, n000, n100), lerp(c.u, n010, n110)),
-                lerp(c.v, lerp(c.u, n001, n101), lerp(c.u, n011, n111)));
-}
-
-/// 3D gradient noise, about [−1, 1]; 0 at lattice points.
-double gradient_noise(double x, double y, double z, std::uint32_t seed) {
-    return cell_noise(lattice_cell(x, y, z), seed);
-}
 
 [[noreturn]] void bad(std::string_view what, const std::string& key, const std::string& value, const std::string& why) {
     throw Error(std::string(what) + ": " + key + "=" + value + ": " + why);

@@ -1,0 +1,37 @@
+#pragma once
+// 3D gradient noise (Perlin, "Improving noise", SIGGRAPH 2002: quintic fade, the 12 cube-edge
+// gradients) over a hashed integer lattice, the building block of the thickness field's fBm.
+//
+// A lattice cell (its corner, offsets and fades) is computed once and may serve several seeds
+// (the domain warp's three noises share one point). cell_noise() evaluates the eight corners
+// together with AVX2 when the build targets it, else one corner at a time; both paths compute
+// the same products, sums and blends in the same order, so they agree bit for bit
+// (tests/thickness/gradient_noise_test.cpp).
+
+#include <cstdint>
+
+namespace plateau::thickness {
+
+/// The lattice cell of a point: its integer corner, the offsets inside it and their fades.
+struct LatticeCell {
+    std::uint32_t X, Y, Z;
+    double x, y, z;  ///< offsets from the corner, in [0, 1)
+    double u, v, w;  ///< their fades 6t⁵ − 15t⁴ + 10t³
+};
+
+LatticeCell lattice_cell(double x, double y, double z);
+
+/// Gradient noise in a cell for one seed, about [−1, 1]: the eight corners' gradients dotted
+/// with the offsets, blended along x, then y, then z.
+double cell_noise(const LatticeCell& c, std::uint32_t seed);
+/// The same, one corner at a time (the reference the vector path is tested against).
+double cell_noise_scalar(const LatticeCell& c, std::uint32_t seed);
+/// True when cell_noise() takes the AVX2 path in this build.
+bool cell_noise_is_vectorised();
+
+/// 3D gradient noise at a point, about [−1, 1]; 0 at lattice points.
+inline double gradient_noise(double x, double y, double z, std::uint32_t seed) {
+    return cell_noise(lattice_cell(x, y, z), seed);
+}
+
+}  // namespace plateau::thickness

@@ -1,0 +1,38 @@
+#include "thickness/gradient_noise.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+using namespace plateau::thickness;
+
+// The AVX2 path computes the same exact gradient products, the same rounded sums and the same
+// fused blends in the same order as the scalar path, so the two agree bit for bit — also for
+// negative and large coordinates, whose lattice corners wrap as unsigned 32-bit integers.
+TEST(GradientNoise, VectorPathEqualsScalarPathBitForBit) {
+    if (!cell_noise_is_vectorised()) GTEST_SKIP() << "this build has no AVX2 path";
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> near(-8, 8), far(-3e9, 3e9);
+    int checked = 0;
+    for (int i = 0; i < 200000; ++i) {
+        auto& dist = i % 4 == 3 ? far : near;
+        const LatticeCell c = lattice_cell(dist(rng), dist(rng), dist(rng));
+        const auto seed = static_cast<std::uint32_t>(rng());
+        const double a = cell_noise(c, seed), b = cell_noise_scalar(c, seed);
+        ASSERT_EQ(0, std::memcmp(&a, &b, sizeof a)) << i << ": " << a << " vs " << b;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 200000);
+}
+
+// Perlin, "Improving noise" (SIGGRAPH 2002): every corner's contribution is its gradient dotted
+// with the offset from that corner, and at a lattice point the only corner with weight 1 has
+// offset 0, so the noise vanishes there (and only there is it forced to).
+TEST(GradientNoise, VanishesAtLatticePoints) {
+    for (int x = -3; x <= 3; ++x)
+        for (int y = -3; y <= 3; ++y)
+            for (int z = -3; z <= 3; ++z) EXPECT_EQ(gradient_noise(x, y, z, 12345u), 0.0) << x << y << z;
+    EXPECT_NE(gradient_noise(0.5, 0.25, 0.125, 12345u), 0.0);
+}
