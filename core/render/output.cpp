@@ -96,12 +96,19 @@ io::ImageLook display_look(const RenderResult& r, const OutputSettings& o) {
     return look;
 }
 
-std::vector<std::string> default_half_channels(const std::vector<std::string>& channels) {
+std::vector<std::string> default_half_channels(const std::vector<std::string>& channels, bool film_ids_fit_half) {
     static const char* const half[] = {"R", "G", "B", "hits", "normal.X", "normal.Y", "normal.Z"};
     std::vector<std::string> out;
     for (const auto& c : channels)
-        if (std::find(std::begin(half), std::end(half), c) != std::end(half)) out.push_back(c);
+        if (std::find(std::begin(half), std::end(half), c) != std::end(half) || (film_ids_fit_half && c == "film_id"))
+            out.push_back(c);
     return out;
+}
+
+bool whole_numbers_fit_half(const std::vector<float>& plane) {
+    // binary16 has an 11-bit significand: every integer up to 2^11 is exact.
+    return std::all_of(plane.begin(), plane.end(),
+                       [](float v) { return std::abs(v) <= 2048.0f && std::nearbyint(v) == v; });
 }
 
 std::vector<std::uint8_t> render_png_pixels(const std::vector<float>& rgb, const io::ImageLook& look,
@@ -173,8 +180,12 @@ double write_render_outputs(const RenderResult& r, const OutputSettings& o,
             storage.compression = o.compression;
             if (o.precision == "half")
                 storage.half_channels = names;
-            else if (o.precision != "float")
-                storage.half_channels = default_half_channels(names);
+            else if (o.precision != "float") {
+                const auto film_id = std::find_if(r.aovs.begin(), r.aovs.end(),
+                                                  [](const auto& plane) { return plane.first == "film_id"; });
+                storage.half_channels =
+                    default_half_channels(names, film_id != r.aovs.end() && whole_numbers_fit_half(film_id->second));
+            }
             io::write_exr(o.exr, r.width, r.height, channels, exr_attributes(r, o.colorspace, metadata), storage);
         }
     } catch (...) {

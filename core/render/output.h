@@ -35,10 +35,14 @@ std::string ocio_view_name(const std::string& view);
 
 /// The EXR channels stored as half floats under precision "auto": R, G, B (scene-linear colour:
 /// 11 significant bits, relative error ≤ 2^-11, far below a visible difference), normal.X/Y/Z
-/// (unit vectors, error ≤ 5e-4) and hits (whole numbers below 2048 are exact). thickness_nm,
-/// depth, film_id and the spectral channels stay float: thickness and depth need more than 11
-/// bits (1 nm at 2 µm), film ids above 2048 would not be exact.
-std::vector<std::string> default_half_channels(const std::vector<std::string>& channels);
+/// (unit vectors, error ≤ 5e-4), hits (whole numbers up to 2048 are exact) and, when
+/// `film_ids_fit_half` (every id a whole number of magnitude ≤ 2048, whole_numbers_fit_half),
+/// film_id. thickness_nm, depth and the spectral channels stay float: they need more than 11
+/// bits (1 nm at 2 µm); so do the film ids of clusters with more than 2048 films.
+std::vector<std::string> default_half_channels(const std::vector<std::string>& channels,
+                                               bool film_ids_fit_half = false);
+/// True when every value is a whole number of magnitude ≤ 2048, which binary16 stores exactly.
+bool whole_numbers_fit_half(const std::vector<float>& plane);
 
 /// The PNG's 8-bit sRGB pixels: linear Rec.709 (`linear_rec709`, 3 floats per pixel) through
 /// the image's look (exposure, gamut compression) and the OCIO sRGB display's `view`

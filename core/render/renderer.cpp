@@ -22,6 +22,8 @@ namespace plateau::render {
 
 using Imath::V3d;
 
+const char* adaptive_test_name(AdaptiveTest t) { return t == AdaptiveTest::Contrast ? "contrast" : "curvature"; }
+
 const std::vector<ShortcutInfo>& shortcut_table() {
     static const std::vector<ShortcutInfo> t = {
         {"skip_misses", &Shortcuts::skip_misses,
@@ -311,21 +313,39 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             grid.for_each_pixel(tile, [&](size_t p) {
                 const Decision& here = decisions[p];
                 bool refine = here.spread > rs.adaptive_threshold;
-                if (!refine) {
-                    const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
+                const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
+                // A neighbour's first-pass decision values (re-traced when another rank owns it).
+                const auto at = [&](int qx, int qy) {
+                    const size_t q = size_t(qy) * size_t(res.width) + size_t(qx);
+                    if (rendered_here(q)) return decisions[q];
+                    Acc a;
+                    sample_pixel(s, q, 0, n0, a, nullptr, false, s.uncounted, centre_first, true);
+                    return decision_of(a);
+                };
+                if (rs.adaptive_test == AdaptiveTest::Contrast) {
                     const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
                     for (int k = 0; k < 4 && !refine; ++k) {
                         if (nx[k] < 0 || ny[k] < 0 || nx[k] >= res.width || ny[k] >= res.height) continue;
-                        const size_t q = size_t(ny[k]) * size_t(res.width) + size_t(nx[k]);
-                        Decision other;
-                        if (rendered_here(q))
-                            other = decisions[q];
-                        else {  // another rank's pixel
-                            Acc a;
-                            sample_pixel(s, q, 0, n0, a, nullptr, false, s.uncounted, centre_first, true);
-                            other = decision_of(a);
-                        }
+                        const Decision other = at(nx[k], ny[k]);
                         refine = lab_distance(here.lab, other.lab) > rs.adaptive_threshold;
+                    }
+                } else {
+                    // Curvature: the second difference along the row and the column, centred, or
+                    // one-sided at the image's border. A step between two pixels gives both the
+                    // step's size, as the contrast test does; a linear ramp gives 0 (its filtered
+                    // value is its centre's for any symmetric filter), so ramps stay unrefined.
+                    for (int axis = 0; axis < 2 && !refine; ++axis) {
+                        const int c = axis ? y : x, n = axis ? res.height : res.width;
+                        if (n < 3) continue;
+                        const int first = std::clamp(c - 1, 0, n - 3);
+                        Decision d[3];
+                        for (int i = 0; i < 3; ++i)
+                            d[i] = first + i == c ? here : axis ? at(x, first + i) : at(first + i, y);
+                        double second[3];
+                        for (int k = 0; k < 3; ++k)
+                            second[k] = double(d[0].lab[k]) - 2.0 * double(d[1].lab[k]) + double(d[2].lab[k]);
+                        const double zero[3] = {0, 0, 0};
+                        refine = lab_distance(second, zero) > rs.adaptive_threshold;
                     }
                 }
                 float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;

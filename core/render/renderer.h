@@ -52,13 +52,22 @@ struct ShortcutInfo {
 };
 const std::vector<ShortcutInfo>& shortcut_table();
 
+/// Where the adaptive pass refines, from the first-pass colours of a pixel and its neighbours
+/// (render/renderer.cpp, docs/render.md "Anti-aliasing").
+enum class AdaptiveTest {
+    Curvature,  ///< the second difference along the row or the column exceeds the threshold
+    Contrast,   ///< the colour differs from one of the 4 neighbours by more than the threshold
+};
+const char* adaptive_test_name(AdaptiveTest t);
+
 struct RenderSettings {
     bool polarisation_tracked = false;
     double throughput_cutoff = 1e-4;
     /// Anti-aliasing (render/pixel_samples.h): samples per pixel of the first pass, the
     /// reconstruction filter, and adaptive refinement up to `adaptive_spp` samples where the
-    /// pixel's samples or its neighbours differ by more than `adaptive_threshold`
-    /// (lab_distance of display_lab colours), in two steps when `adaptive_step` lies between:
+    /// pixel's samples differ, or its neighbourhood passes `adaptive_test`, by more than
+    /// `adaptive_threshold` (lab_distance of display_lab colours), in two steps when
+    /// `adaptive_step` lies between:
     /// `adaptive_step` samples first, the rest only where those differ by more than the threshold.
     /// A one-sample first pass is the pixel centre; a refined pixel then drops it for
     /// `adaptive_spp` filter samples. One sample without refinement: no anti-aliasing.
@@ -68,6 +77,7 @@ struct RenderSettings {
     int adaptive_spp = 16;
     int adaptive_step = 0;
     double adaptive_threshold = 12.0;
+    AdaptiveTest adaptive_test = AdaptiveTest::Curvature;
     /// adaptive_step when it is in use (between spp and adaptive_spp), else 0.
     int active_adaptive_step() const {
         return adaptive_step > samples_per_pixel && adaptive_step < adaptive_spp ? adaptive_step : 0;

@@ -229,7 +229,9 @@ std::vector<io::ImageAttribute> render_metadata(const SceneSettings& s, const Re
         {"plateau:pixel_filter", rs.filter.name()},
         {"plateau:adaptive_spp",
          rs.adaptive_spp > rs.samples_per_pixel
-             ? std::to_string(rs.adaptive_spp) + " where display dE*ab > " + format_shortest(rs.adaptive_threshold) +
+             ? std::to_string(rs.adaptive_spp) + " where display dE*ab " +
+                   (rs.adaptive_test == AdaptiveTest::Contrast ? "to a neighbour" : "curvature") + " > " +
+                   format_shortest(rs.adaptive_threshold) +
                    (rs.active_adaptive_step() ? ", in steps of " + std::to_string(rs.adaptive_step) : std::string()) +
                    " (" + std::to_string(r.timings.refined_pixels) + " pixels, " +
                    std::to_string(r.timings.refined_to_max) + " to the maximum)"

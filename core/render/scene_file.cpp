@@ -217,6 +217,10 @@ void parse_render(JsonObject o, SceneSettings& s) {
     r.adaptive_spp = int(o.get_int("adaptive_spp", r.adaptive_spp, 0, limits::kMaxSamplesPerPixel));
     r.adaptive_step = int(o.get_int("adaptive_step", r.adaptive_step, 0, limits::kMaxSamplesPerPixel));
     r.adaptive_threshold = o.get_number("adaptive_threshold", r.adaptive_threshold, 0, 1000);
+    r.adaptive_test =
+        o.get_choice("adaptive_test", adaptive_test_name(r.adaptive_test), {"curvature", "contrast"}) == "contrast"
+            ? AdaptiveTest::Contrast
+            : AdaptiveTest::Curvature;
     if (r.adaptive_step != 0 && r.adaptive_spp > r.samples_per_pixel && !r.active_adaptive_step())
         o.fail("adaptive_step", std::to_string(r.adaptive_step) + ": must lie between render.spp (" +
                                     std::to_string(r.samples_per_pixel) + ") and render.adaptive_spp (" +
@@ -394,7 +398,8 @@ std::string settings_hash(const SceneSettings& s, const std::string& extra) {
     const std::string effective =
         "spp=" + std::to_string(r.samples_per_pixel) + ",adaptive_spp=" + std::to_string(r.adaptive_spp) +
         ",adaptive_step=" + std::to_string(r.adaptive_step) +
-        ",adaptive_threshold=" + format_shortest(r.adaptive_threshold) + ",filter=" + r.filter.name() +
+        ",adaptive_threshold=" + format_shortest(r.adaptive_threshold) +
+        ",adaptive_test=" + adaptive_test_name(r.adaptive_test) + ",filter=" + r.filter.name() +
         ",seed=" + std::to_string(r.seed) + ";" + thickness::format_thickness_params(s.thickness);
     const std::string text = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n" + effective +
                              "\n" + extra + "\nplateau " + PLATEAU_VERSION_STRING;

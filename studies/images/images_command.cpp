@@ -256,9 +256,10 @@ int run_aa(const AaOptions& o) {
     const io::ImageLook look = render::display_look(ref, s.output);
     const std::string view = render::ocio_view_name(s.output.view);
     std::printf(
-        "study aa: %s, %dx%d, scheme %s, filter %s, view %s, exposure %+.2f; reference %d spp; %zu pixels "
-        "(every %d-th tile)\n",
-        s.name.c_str(), ref.width, ref.height, scheme->name().c_str(), s.render.filter.name().c_str(), view.c_str(),
+        "study aa: %s, %dx%d, scheme %s, filter %s, %s test at %g, view %s, exposure %+.2f; reference %d spp; %zu "
+        "pixels (every %d-th tile)\n",
+        s.name.c_str(), ref.width, ref.height, scheme->name().c_str(), s.render.filter.name().c_str(),
+        render::adaptive_test_name(s.render.adaptive_test), s.render.adaptive_threshold, view.c_str(),
         look.exposure_stops, o.reference_spp, pixels.size(), o.tile_fraction);
     std::printf("  %-10s %12s %10s %12s %8s %8s %8s %8s\n", "spp", "rays/pixel", "refined", "time (s)", "mean", "p95",
                 "p99", "max dE00");

@@ -77,5 +77,9 @@ plateau_cli_test(render_anti_aliasing_steps_reported EXIT 0 STDOUT "the centre, 
   EXISTS hypercube.png ARGS render --preset hypercube --size 48x27 --quiet --set render.adaptive_step=4)
 plateau_cli_test(render_bad_adaptive_step EXIT 2 STDERR "render.adaptive_step.*16: must lie between render.spp \\(1\\) and render.adaptive_spp \\(16\\), or be 0" NOT_EXISTS hypercube.png
   ARGS render --preset hypercube --size 48x27 --set render.adaptive_step=16)
+plateau_cli_test(render_bad_adaptive_test EXIT 2 STDERR "render.adaptive_test.*variance" NOT_EXISTS hypercube.png
+  ARGS render --preset hypercube --size 48x27 --set render.adaptive_test=variance)
+plateau_cli_test(study_aa_contrast_test EXIT 0 STDOUT "contrast test at 12"
+  ARGS study aa --preset hypercube --size 64x36 --configs 1+16 --reference-spp 32 --tile-fraction 2 --set render.adaptive_test=contrast)
 plateau_cli_test(study_aa_bad_config EXIT 2 STDERR "--configs: '8\\+4': the adaptive total must exceed the first pass"
   ARGS study aa --preset hypercube --size 64x36 --configs 8+4)

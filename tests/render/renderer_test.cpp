@@ -271,6 +271,57 @@ TEST(AntiAliasing, DefaultSamplesConvergeTowardsTheManySampleReference) {
     EXPECT_LT(err_d, 0.35 * err_c) << err_d << " vs " << err_c;
 }
 
+// A daylight sky whose display lightness L* (render/pixel_samples.h: CIELAB of XYZ/(1 + Y)) is
+// linear in u = d.x / d.y, which a pinhole camera looking along +y maps linearly to the pixel
+// column; with `step`, L* jumps by 30 where u > 0.02.
+class RampSky : public Environment {
+public:
+    explicit RampSky(bool step) : m_step(step) {
+        std::vector<double> v;
+        for (int l = 360; l <= 830; ++l) v.push_back(colour::Illuminant::D65()(l));
+        m_emitters = {{"sky", colour::TabulatedSpectrum({360, 830, 1}, v)}};
+    }
+    EnvSample lookup(const V3d&, const V3d& d) const override {
+        const double u = d.x / d.y, L = 40 + 70 * u + (m_step && u > 0.02 ? 30 : 0);
+        const double yd = std::pow((L + 16) / 116, 3);  // CIE 1976 L* inverted (L* > 8)
+        EnvSample s;
+        s.count = 1;
+        s.weight[0] = float(yd / (1 - yd));  // undo the display compression Y/(1 + Y)
+        return s;
+    }
+    std::string describe() const override { return "ramp sky"; }
+
+private:
+    bool m_step;
+};
+
+// The curvature test leaves a linear ramp to its pixel centres (a symmetric filter's mean over a
+// linear function is its value at the centre), where the contrast test refines every pixel of a
+// ramp steeper than the threshold; both refine the two columns beside a step (for a step between
+// two pixels the second difference equals the step).
+TEST(AntiAliasing, CurvatureTestRefinesStepsButNotLinearRamps) {
+    Planes none;
+    RayTracer tracer(&none, nullptr);
+    CameraSettings cam;
+    cam.position = V3d(0, 0, 0);
+    cam.look_at = V3d(0, 1, 0);
+    cam.up = V3d(0, 0, 1);
+    cam.fov_deg = 10;  // vertical; u from −0.29 to 0.29: L* 20 to 60, 2 per column
+    cam.width = 20, cam.height = 6;
+    auto s = spectral::make_scheme("uniform16", {});
+    RenderSettings curvature, contrast;
+    curvature.adaptive_threshold = contrast.adaptive_threshold = 1;
+    contrast.adaptive_test = AdaptiveTest::Contrast;
+    const long npix = long(cam.width) * cam.height;
+    for (bool step : {false, true}) {
+        const RampSky sky(step);
+        const FilmScene scene{&tracer, &sky, [](int, const V3d&) { return 300.0; }};
+        const auto a = render_image(cam, scene, *s, curvature), b = render_image(cam, scene, *s, contrast);
+        EXPECT_EQ(b.timings.refined_pixels, npix) << step;
+        EXPECT_EQ(a.timings.refined_pixels, step ? 2 * cam.height : 0);
+    }
+}
+
 TEST(Renderer, SkippingMissesChangesNothing) {
     Planes planes;
     planes.z = {0};
@@ -353,12 +404,18 @@ TEST(RenderOutput, WritesThroughATemporaryFileAndLeavesNothingOnFailure) {
 
 TEST(RenderOutput, DefaultPrecisionStoresColourAndNormalsHalfThicknessDepthAndSpectraFloat) {
     // Half floats (IEEE 754-2008 binary16, 11 significant bits) would round a 1 µm thickness to
-    // 0.5 nm steps and a depth of 10 to 0.008: thickness_nm, depth, film_id and the spectral
-    // channels are written as floats and read back exactly; colour within 2^-11 relative.
+    // 0.5 nm steps and a depth of 10 to 0.008: thickness_nm, depth and the spectral channels are
+    // written as floats and read back exactly; colour within 2^-11 relative; film ids, whole
+    // numbers up to 2^11 = 2048 in magnitude, are half and exact.
     const std::vector<std::string> all = {"R",       "G",        "B",        "thickness_nm", "hits",           "depth",
                                           "film_id", "normal.X", "normal.Y", "normal.Z",     "S0.380,000000nm"};
     EXPECT_EQ(default_half_channels(all),
               (std::vector<std::string>{"R", "G", "B", "hits", "normal.X", "normal.Y", "normal.Z"}));
+    EXPECT_EQ(default_half_channels(all, true),
+              (std::vector<std::string>{"R", "G", "B", "hits", "film_id", "normal.X", "normal.Y", "normal.Z"}));
+    EXPECT_TRUE(whole_numbers_fit_half({-1, 0, 7, 2048}));
+    EXPECT_FALSE(whole_numbers_fit_half({0, 2049}));  // 2049 = 2^11 + 1 needs 12 significant bits
+    EXPECT_FALSE(whole_numbers_fit_half({0, 0.5f}));
 
     Planes planes;
     planes.z = {0, -1};
@@ -367,7 +424,7 @@ TEST(RenderOutput, DefaultPrecisionStoresColourAndNormalsHalfThicknessDepthAndSp
     FilmScene scene{&tracer, &sky, [](int f, const V3d&) { return 1234.567 + f; }};
     auto s = spectral::make_scheme("uniform5", {});
     RenderSettings rs;
-    rs.aovs = {"thickness_nm", "depth", "normal"};
+    rs.aovs = {"thickness_nm", "depth", "film_id", "normal"};
     rs.spectral = true;
     const auto r = render_image(looking_down_z(0, 8, 8), scene, *s, rs);
     namespace fs = std::filesystem;

@@ -94,14 +94,18 @@ TEST(SceneFile, AntiAliasingIsOnByDefaultAndTheOldSampleKeyStillWorks) {
     EXPECT_EQ(library.adaptive_spp, 16);
     EXPECT_EQ(library.adaptive_step, 0);
     EXPECT_EQ(library.adaptive_threshold, 12.0);
+    EXPECT_EQ(library.adaptive_test, AdaptiveTest::Curvature);
     for (const SceneSettings& s : {parse("{}"), load_preset("120cell", {}), load_preset("hypercube", {})}) {
         EXPECT_EQ(s.render.samples_per_pixel, library.samples_per_pixel) << s.source;
         EXPECT_EQ(s.render.adaptive_spp, library.adaptive_spp) << s.source;
         EXPECT_EQ(s.render.adaptive_step, library.adaptive_step) << s.source;
         EXPECT_EQ(s.render.adaptive_threshold, library.adaptive_threshold) << s.source;
+        EXPECT_EQ(s.render.adaptive_test, library.adaptive_test) << s.source;
         EXPECT_EQ(s.render.filter.name(), "blackman-harris:1.5") << s.source;
     }
     EXPECT_EQ(parse(R"({"render": {"adaptive_step": 4}})").render.adaptive_step, 4);
+    EXPECT_EQ(parse(R"({"render": {"adaptive_test": "contrast"}})").render.adaptive_test, AdaptiveTest::Contrast);
+    EXPECT_THROW(parse(R"({"render": {"adaptive_test": "variance"}})"), Error);
     EXPECT_EQ(parse(R"({"render": {"spp": 9}})").render.samples_per_pixel, 9);
     EXPECT_EQ(parse(R"({"render": {"samples_per_pixel": 2}})").render.samples_per_pixel, 2);
     EXPECT_EQ(parse(R"({"render": {"filter": "mitchell"}})").render.filter.name(), "mitchell:2");
