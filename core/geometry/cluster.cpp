@@ -58,12 +58,14 @@ void Cluster::finish_regions(const std::vector<Box3>& film_bounds, bool layers_b
 int FilmSurface::intersect(const Ray& ray, double tmin, double tmax, double t[2]) const {
     const double dlen = ray.direction.length();
     if (!(dlen > 0)) return 0;
-    const Vec3 d = ray.direction / dlen;
+    // One division: the ray's candidate films each call this, and divisions are the slow part.
+    const double inv_dlen = 1 / dlen;
+    const Vec3 d = ray.direction * inv_dlen;
     int n = 0;
     if (kind == Kind::Plane) {
         const double denom = normal.dot(d);
         if (denom == 0) return 0;
-        const double tt = normal.dot(point - ray.origin) / denom / dlen;
+        const double tt = normal.dot(point - ray.origin) / denom * inv_dlen;
         if (tt >= tmin && tt <= tmax) t[n++] = tt;
         return n;
     }
@@ -81,8 +83,8 @@ int FilmSurface::intersect(const Ray& ray, double tmin, double tmax, double t[2]
     const double q = -b - std::copysign(std::sqrt(disc), b);
     double t0 = q, t1 = q != 0 ? c / q : 0.0;
     if (t0 > t1) std::swap(t0, t1);
-    t0 /= dlen;
-    t1 /= dlen;
+    t0 *= inv_dlen;
+    t1 *= inv_dlen;
     if (t0 >= tmin && t0 <= tmax) t[n++] = t0;
     if (t1 >= tmin && t1 <= tmax && (n == 0 || t1 != t[0])) t[n++] = t1;
     return n;
@@ -91,9 +93,10 @@ int FilmSurface::intersect(const Ray& ray, double tmin, double tmax, double t[2]
 // ---- AnalyticCluster ---------------------------------------------------------------------------
 
 bool AnalyticCluster::local_contains(int film, const Vec3& p) const {
-    const double k = 1.0 / (1.0 + p.length2());
+    // q(p) / (1 + |p|²) > tolerance, without the division.
+    const double bound = kContainsTolerance * (1.0 + p.length2());
     for (const auto& q : m_local[film].constraints)
-        if (q(p) * k > kContainsTolerance) return false;
+        if (q(p) > bound) return false;
     return true;
 }
 

@@ -139,7 +139,7 @@ struct Similarity {
     double scale = 1.0;
     Vec3 translation{0, 0, 0};
     Vec3 to_world(const Vec3& p) const { return scale * p + translation; }
-    Vec3 to_local(const Vec3& p) const { return (p - translation) / scale; }
+    Vec3 to_local(const Vec3& p) const { return (p - translation) * (1 / scale); }
 };
 /// Resolves a placement given the cluster's local bounding box.
 Similarity resolve_placement(const Placement& placement, const Box3& local_bounds);

@@ -116,8 +116,8 @@ double cell_noise(const LatticeCell& c, std::uint32_t seed) {
         return _mm256_fmadd_pd(_mm256_cvtps_pd(gz4), dz, _mm256_fmadd_pd(_mm256_cvtps_pd(gy4), dy, p));
     };
     const __m256d n0 = dot(_mm256_castps256_ps128(gx), _mm256_castps256_ps128(gy), _mm256_castps256_ps128(gz), c.x);
-    const __m256d n1 = dot(_mm256_extractf128_ps(gx, 1), _mm256_extractf128_ps(gy, 1), _mm256_extractf128_ps(gz, 1),
-                           c.x - 1);
+    const __m256d n1 =
+        dot(_mm256_extractf128_ps(gx, 1), _mm256_extractf128_ps(gy, 1), _mm256_extractf128_ps(gz, 1), c.x - 1);
     // Along x: e(j,k) in lanes (0,0), (1,0), (0,1), (1,1).
     const __m256d e = _mm256_fmadd_pd(_mm256_set1_pd(c.u), _mm256_sub_pd(n1, n0), n0);
     // Along y: lanes 0 and 2 hold k = 0 and k = 1.
