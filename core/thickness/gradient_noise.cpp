@@ -83,18 +83,27 @@ double cell_noise_scalar(const LatticeCell& c, std::uint32_t seed) {
 
 bool cell_noise_is_vectorised() { return true; }
 
-double cell_noise(const LatticeCell& c, std::uint32_t seed) {
-    // Lane l = 4i + 2k + j holds corner (X + i, Y + j, Z + k): the low half is the x = 0 face,
-    // the high half the x = 1 face, each ordered (j, k) = (0,0), (1,0), (0,1), (1,1).
+namespace {
+
+/// The corners' coordinate mix (X + i)·kHashX ^ (Y + j)·kHashY ^ (Z + k)·kHashZ, one corner per
+/// lane: lane l = 4i + 2k + j holds corner (X + i, Y + j, Z + k), so the low half is the x = 0
+/// face and the high half the x = 1 face, each ordered (j, k) = (0,0), (1,0), (0,1), (1,1). It
+/// does not depend on the seed, which the hash XORs in afterwards.
+inline __m256i corner_mix(const LatticeCell& c) {
     const __m256i ci = _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1);
     const __m256i cj = _mm256_setr_epi32(0, 1, 0, 1, 0, 1, 0, 1);
     const __m256i ck = _mm256_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1);
     const __m256i X = _mm256_add_epi32(_mm256_set1_epi32(int(c.X)), ci);
     const __m256i Y = _mm256_add_epi32(_mm256_set1_epi32(int(c.Y)), cj);
     const __m256i Z = _mm256_add_epi32(_mm256_set1_epi32(int(c.Z)), ck);
-    __m256i h = _mm256_xor_si256(_mm256_set1_epi32(int(seed)), _mm256_mullo_epi32(X, _mm256_set1_epi32(int(kHashX))));
-    h = _mm256_xor_si256(h, _mm256_mullo_epi32(Y, _mm256_set1_epi32(int(kHashY))));
-    h = _mm256_xor_si256(h, _mm256_mullo_epi32(Z, _mm256_set1_epi32(int(kHashZ))));
+    const __m256i m = _mm256_xor_si256(_mm256_mullo_epi32(X, _mm256_set1_epi32(int(kHashX))),
+                                       _mm256_mullo_epi32(Y, _mm256_set1_epi32(int(kHashY))));
+    return _mm256_xor_si256(m, _mm256_mullo_epi32(Z, _mm256_set1_epi32(int(kHashZ))));
+}
+
+/// The noise for one seed, from the corners' mix.
+inline double noise_from_mix(const LatticeCell& c, __m256i mix, std::uint32_t seed) {
+    __m256i h = _mm256_xor_si256(_mm256_set1_epi32(int(seed)), mix);
     h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 16));
     h = _mm256_mullo_epi32(h, _mm256_set1_epi32(int(kMix1)));
     h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 15));
@@ -128,11 +137,45 @@ double cell_noise(const LatticeCell& c, std::uint32_t seed) {
     return lerp(c.w, f0, f1);
 }
 
+}  // namespace
+
+double cell_noise(const LatticeCell& c, std::uint32_t seed) { return noise_from_mix(c, corner_mix(c), seed); }
+
+void cell_noise3(const LatticeCell& c, const std::uint32_t seeds[3], double out[3]) {
+    // One coordinate mix for the three seeds, and three independent chains for the core to overlap.
+    const __m256i mix = corner_mix(c);
+    out[0] = noise_from_mix(c, mix, seeds[0]);
+    out[1] = noise_from_mix(c, mix, seeds[1]);
+    out[2] = noise_from_mix(c, mix, seeds[2]);
+}
+
+#endif
+
+double fbm(double x, double y, double z, std::uint32_t seed, int octaves, double gain, double lacunarity) {
+    double sum = 0, amp = 1, freq = 1;
+    for (int o = 0; o < octaves; ++o) {
+        const LatticeCell c = lattice_cell(freq * x, freq * y, freq * z);
+        const std::uint32_t s = seed + 0x9E3779B9u * static_cast<std::uint32_t>(o);
+#ifdef PLATEAU_NOISE_AVX2
+        sum += amp * noise_from_mix(c, corner_mix(c), s);
 #else
+        sum += amp * cell_noise_scalar(c, s);
+#endif
+        amp *= gain;
+        freq *= lacunarity;
+    }
+    return sum;
+}
+
+#ifndef PLATEAU_NOISE_AVX2
 
 bool cell_noise_is_vectorised() { return false; }
 
 double cell_noise(const LatticeCell& c, std::uint32_t seed) { return cell_noise_scalar(c, seed); }
+
+void cell_noise3(const LatticeCell& c, const std::uint32_t seeds[3], double out[3]) {
+    for (int i = 0; i < 3; ++i) out[i] = cell_noise_scalar(c, seeds[i]);
+}
 
 #endif
 

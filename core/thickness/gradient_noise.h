@@ -24,10 +24,18 @@ LatticeCell lattice_cell(double x, double y, double z);
 /// Gradient noise in a cell for one seed, about [−1, 1]: the eight corners' gradients dotted
 /// with the offsets, blended along x, then y, then z.
 double cell_noise(const LatticeCell& c, std::uint32_t seed);
+/// cell_noise for three seeds at one point (the domain warp's three noises), each result equal
+/// to cell_noise's.
+void cell_noise3(const LatticeCell& c, const std::uint32_t seeds[3], double out[3]);
 /// The same, one corner at a time (the reference the vector path is tested against).
 double cell_noise_scalar(const LatticeCell& c, std::uint32_t seed);
 /// True when cell_noise() takes the AVX2 path in this build.
 bool cell_noise_is_vectorised();
+
+/// Fractal Brownian motion: Σₒ gainᵒ · gradient_noise(lacunarityᵒ · (x, y, z), seed + 0x9E3779B9·o)
+/// over o = 0 … octaves − 1, summed in octave order (the octaves' independent noises overlap in
+/// the core instead of waiting for each other behind a call).
+double fbm(double x, double y, double z, std::uint32_t seed, int octaves, double gain, double lacunarity);
 
 /// 3D gradient noise at a point, about [−1, 1]; 0 at lattice points.
 inline double gradient_noise(double x, double y, double z, std::uint32_t seed) {

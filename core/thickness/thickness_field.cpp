@@ -127,20 +127,14 @@ double ThicknessField::noise(int film_id, const Vec3& p, const BubbleFrame& fram
     double x = fh * d.dot(m_h1), y = f * d.dot(m_p.up), z = fh * d.dot(m_h2);
     if (m_p.warp > 0) {
         // Three noises at one point: one lattice cell for all three seeds.
-        const LatticeCell cell = lattice_cell(x, y, z);
-        const double wx = cell_noise(cell, s1 ^ 0xA511E9B3u), wy = cell_noise(cell, s1 ^ 0x63D83595u),
-                     wz = cell_noise(cell, s1 ^ 0x1B873593u);
-        x += m_p.warp * wx;
-        y += m_p.warp * wy;
-        z += m_p.warp * wz;
+        const std::uint32_t seeds[3] = {s1 ^ 0xA511E9B3u, s1 ^ 0x63D83595u, s1 ^ 0x1B873593u};
+        double w[3];
+        cell_noise3(lattice_cell(x, y, z), seeds, w);
+        x += m_p.warp * w[0];
+        y += m_p.warp * w[1];
+        z += m_p.warp * w[2];
     }
-    double sum = 0, amp = 1, freq = 1;
-    for (int o = 0; o < m_p.octaves; ++o) {
-        sum += amp * gradient_noise(freq * x, freq * y, freq * z, s0 + 0x9E3779B9u * static_cast<std::uint32_t>(o));
-        amp *= m_p.gain;
-        freq *= m_p.lacunarity;
-    }
-    return std::clamp(sum * m_norm, -1.0, 1.0);
+    return std::clamp(fbm(x, y, z, s0, m_p.octaves, m_p.gain, m_p.lacunarity) * m_norm, -1.0, 1.0);
 }
 
 double ThicknessField::thickness_nm(int film_id, const Vec3& p, const BubbleFrame& frame) const {

@@ -11,7 +11,7 @@ using namespace plateau::thickness;
 // The AVX2 path computes the same exact gradient products, the same rounded sums and the same
 // fused blends in the same order as the scalar path, so the two agree bit for bit — also for
 // negative and large coordinates, whose lattice corners wrap as unsigned 32-bit integers.
-TEST(GradientNoise, VectorPathEqualsScalarPathBitForBit) {
+TEST(GradientNoise, VectorPathsEqualScalarPathBitForBit) {
     if (!cell_noise_is_vectorised()) GTEST_SKIP() << "this build has no AVX2 path";
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> near(-8, 8), far(-3e9, 3e9);
@@ -22,6 +22,13 @@ TEST(GradientNoise, VectorPathEqualsScalarPathBitForBit) {
         const auto seed = static_cast<std::uint32_t>(rng());
         const double a = cell_noise(c, seed), b = cell_noise_scalar(c, seed);
         ASSERT_EQ(0, std::memcmp(&a, &b, sizeof a)) << i << ": " << a << " vs " << b;
+        const std::uint32_t seeds[3] = {seed, seed ^ 0x9E3779B9u, seed + 1};
+        double three[3];
+        cell_noise3(c, seeds, three);
+        for (int k = 0; k < 3; ++k) {
+            const double want = cell_noise_scalar(c, seeds[k]);
+            ASSERT_EQ(0, std::memcmp(&three[k], &want, sizeof want)) << i << " seed " << k;
+        }
         ++checked;
     }
     EXPECT_EQ(checked, 200000);
