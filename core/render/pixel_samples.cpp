@@ -110,6 +110,14 @@ double FilterSampler::offset(double u, double& sign) const {
     return -m_filter.radius + (i + t) * h;
 }
 
+double FilterSampler::signed_pdf(double x) const {
+    const double h = 2 * m_filter.radius / kBins;
+    const double b = (x + m_filter.radius) / h;
+    if (!(b >= 0 && b < kBins)) return 0;
+    const auto i = size_t(b);
+    return (m_cdf[i + 1] - m_cdf[i]) / h * m_sign[i];
+}
+
 namespace {
 
 std::uint32_t reverse_bits(std::uint32_t x) {

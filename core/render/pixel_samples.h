@@ -51,6 +51,9 @@ public:
     /// Offset from the pixel centre for u ∈ [0, 1) (one dimension) and the sign of f there.
     double offset(double u, double& sign) const;
     const PixelFilter& filter() const { return m_filter; }
+    /// The density offset() draws x from (|f| binned, normalised to 1), times the sign of f
+    /// there; 0 outside [−r, r].
+    double signed_pdf(double x) const;
 
 private:
     PixelFilter m_filter;

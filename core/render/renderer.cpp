@@ -54,6 +54,20 @@ struct Scratch {
     std::vector<float> spec;        // one sample's spectral radiance (weighted into the pixel's)
     double first_thickness_nm = 0;  // of hits.front(), for the thickness AOV
     Counters counters, uncounted;   // this thread's rays and hits; `uncounted` for other ranks' pixels
+    // Pooling: where sample_pixel keeps each sample (indexed by sample number), and its spectrum.
+    struct PooledSample* record = nullptr;
+    float* record_spectra = nullptr;
+    // Pass 3: the refined pixels of another rank near this tile, re-traced.
+    std::vector<struct PooledSample> halo;
+    std::vector<float> halo_spectra, halo_sum;
+};
+
+/// A refined pixel's sample kept for pooled reconstruction: its image-plane position, its
+/// radiance and its weight in the pixel's own estimate.
+struct PooledSample {
+    float x, y;
+    float xyz[3];
+    float w;
 };
 
 /// How a render composes films: the scheme's accumulator lit by the environment's emitters,
@@ -154,8 +168,13 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     // With adaptive_step S (n0 < S < adaptive_spp) refinement stops at S samples unless those
     // differ from each other by more than the threshold.
     const int step = rs.active_adaptive_step();
-    Progress progress("render " + scheme.name(),
-                      (ntiles + rs.tile_ranks - 1 - rs.tile_rank) / rs.tile_ranks * (adaptive ? 2 : 1), rs.progress);
+    // Pooling (render.adaptive_pool; with a centre first pass): refined pixels keep their
+    // samples, per tile, and pass 3 estimates each refined pixel from the samples of every
+    // refined pixel within reach, weighted by the balance heuristic.
+    const bool pooled = adaptive && centre_first && rs.adaptive_pool;
+    long own_tiles = 0;
+    for (long t = 0; t < ntiles; ++t) own_tiles += grid.owner(t, rs.tile_ranks) == rs.tile_rank;
+    Progress progress("render " + scheme.name(), own_tiles * (pooled ? 3 : adaptive ? 2 : 1), rs.progress);
     tbb::enumerable_thread_specific<Scratch> scratch;
     const auto t1 = std::chrono::steady_clock::now();
     res.timings.setup_s = std::chrono::duration<double>(t1 - t0).count();
@@ -244,6 +263,13 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                 }
             }
             for (int c = 0; c < 3; ++c) acc.xyz[c] += w * out[c];
+            if (s.record) {
+                PooledSample& k = s.record[smp];
+                k.x = float(x + jx), k.y = float(y + jy);
+                for (int c = 0; c < 3; ++c) k.xyz[c] = float(out[c]);
+                k.w = float(w);
+                if (s.record_spectra) std::copy(s.spec.begin(), s.spec.end(), s.record_spectra + size_t(smp) * N);
+            }
             acc.w += 1;
             // The spread of the samples since `first`, for the adaptive decisions.
             if (spread && count > 1) {
@@ -283,11 +309,17 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     std::vector<Decision> decisions(adaptive ? npix : 0);
     std::vector<Acc> kept(adaptive && !centre_first ? npix : 0);
     std::atomic<long long> refined{0}, refined_to_max{0};
+    struct TilePool {
+        std::vector<PooledSample> samples;
+        std::vector<float> spectra;  // N per sample
+    };
+    std::vector<TilePool> tile_pool(pooled ? size_t(ntiles) : 0);
+    std::vector<std::uint32_t> first_of(pooled ? npix : 0), count_of(pooled ? npix : 0, 0);
     const auto pass1 = [&](const tbb::blocked_range<long>& range) {
         Scratch& s = scratch.local();
         if (!s.stack) s.stack = stack->clone();
         for (long tile = range.begin(); tile != range.end(); ++tile) {
-            if (tile % rs.tile_ranks != rs.tile_rank) continue;
+            if (grid.owner(tile, rs.tile_ranks) != rs.tile_rank) continue;
             grid.for_each_pixel(tile, [&](size_t p) {
                 Acc acc;
                 float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;
@@ -301,78 +333,218 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             progress.advance();
         }
     };
-    const auto rendered_here = [&](size_t p) {
-        const long tx = long(p % size_t(res.width)) / kRenderTile, ty = long(p / size_t(res.width)) / kRenderTile;
-        return (ty * grid.tiles_x + tx) % rs.tile_ranks == rs.tile_rank;
+    const auto rendered_here = [&](size_t p) { return grid.owner(grid.tile_of(p), rs.tile_ranks) == rs.tile_rank; };
+    // A pixel's first-pass decision values (re-traced when another rank renders it).
+    const auto first_pass_of = [&](Scratch& s, size_t q) {
+        if (rendered_here(q)) return decisions[q];
+        Acc a;
+        sample_pixel(s, q, 0, n0, a, nullptr, false, s.uncounted, centre_first, true);
+        return decision_of(a);
+    };
+    // The adaptive test of pixel p.
+    const auto needs_refinement = [&](Scratch& s, size_t p) {
+        const Decision here = first_pass_of(s, p);
+        if (here.spread > rs.adaptive_threshold) return true;
+        const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
+        const auto at = [&](int qx, int qy) { return first_pass_of(s, size_t(qy) * size_t(res.width) + size_t(qx)); };
+        if (rs.adaptive_test == AdaptiveTest::Contrast) {
+            const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
+            for (int k = 0; k < 4; ++k) {
+                if (nx[k] < 0 || ny[k] < 0 || nx[k] >= res.width || ny[k] >= res.height) continue;
+                if (lab_distance(here.lab, at(nx[k], ny[k]).lab) > rs.adaptive_threshold) return true;
+            }
+            return false;
+        }
+        // Curvature: the second difference along the row and the column, centred, or one-sided
+        // at the image's border. A step between two pixels gives both the step's size, as the
+        // contrast test does; a linear ramp gives 0 (its filtered value is its centre's for any
+        // symmetric filter), so ramps stay unrefined.
+        for (int axis = 0; axis < 2; ++axis) {
+            const int c = axis ? y : x, n = axis ? res.height : res.width;
+            if (n < 3) continue;
+            const int first = std::clamp(c - 1, 0, n - 3);
+            Decision d[3];
+            for (int i = 0; i < 3; ++i) d[i] = first + i == c ? here : axis ? at(x, first + i) : at(first + i, y);
+            double second[3];
+            for (int k = 0; k < 3; ++k)
+                second[k] = double(d[0].lab[k]) - 2.0 * double(d[1].lab[k]) + double(d[2].lab[k]);
+            const double zero[3] = {0, 0, 0};
+            if (lab_distance(second, zero) > rs.adaptive_threshold) return true;
+        }
+        return false;
+    };
+    // A refined pixel's further samples, into `acc` (holding the first pass's unless centre-first)
+    // and `spec`; true when it went on to adaptive_spp.
+    const auto refine_pixel = [&](Scratch& s, size_t p, Acc& acc, float* spec, Counters& tally) {
+        int have = centre_first ? 0 : n0;
+        if (centre_first) acc = Acc{};
+        if (spec && centre_first) std::fill(spec, spec + N, 0.0f);
+        if (step) {
+            // The pixel's own first `step` filter samples decide whether it goes on.
+            acc.spread = 0;
+            sample_pixel(s, p, have, step - have, acc, spec, false, tally, false, true);
+            have = step;
+            if (!(acc.spread > rs.adaptive_threshold)) return false;
+        }
+        sample_pixel(s, p, have, rs.adaptive_spp - have, acc, spec, false, tally);
+        return true;
     };
     const auto pass2 = [&](const tbb::blocked_range<long>& range) {
         Scratch& s = scratch.local();
         if (!s.stack) s.stack = stack->clone();
         for (long tile = range.begin(); tile != range.end(); ++tile) {
-            if (tile % rs.tile_ranks != rs.tile_rank) continue;
+            if (grid.owner(tile, rs.tile_ranks) != rs.tile_rank) continue;
             grid.for_each_pixel(tile, [&](size_t p) {
-                const Decision& here = decisions[p];
-                bool refine = here.spread > rs.adaptive_threshold;
-                const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
-                // A neighbour's first-pass decision values (re-traced when another rank owns it).
-                const auto at = [&](int qx, int qy) {
-                    const size_t q = size_t(qy) * size_t(res.width) + size_t(qx);
-                    if (rendered_here(q)) return decisions[q];
-                    Acc a;
-                    sample_pixel(s, q, 0, n0, a, nullptr, false, s.uncounted, centre_first, true);
-                    return decision_of(a);
-                };
-                if (rs.adaptive_test == AdaptiveTest::Contrast) {
-                    const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
-                    for (int k = 0; k < 4 && !refine; ++k) {
-                        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= res.width || ny[k] >= res.height) continue;
-                        const Decision other = at(nx[k], ny[k]);
-                        refine = lab_distance(here.lab, other.lab) > rs.adaptive_threshold;
-                    }
-                } else {
-                    // Curvature: the second difference along the row and the column, centred, or
-                    // one-sided at the image's border. A step between two pixels gives both the
-                    // step's size, as the contrast test does; a linear ramp gives 0 (its filtered
-                    // value is its centre's for any symmetric filter), so ramps stay unrefined.
-                    for (int axis = 0; axis < 2 && !refine; ++axis) {
-                        const int c = axis ? y : x, n = axis ? res.height : res.width;
-                        if (n < 3) continue;
-                        const int first = std::clamp(c - 1, 0, n - 3);
-                        Decision d[3];
-                        for (int i = 0; i < 3; ++i)
-                            d[i] = first + i == c ? here : axis ? at(x, first + i) : at(first + i, y);
-                        double second[3];
-                        for (int k = 0; k < 3; ++k)
-                            second[k] = double(d[0].lab[k]) - 2.0 * double(d[1].lab[k]) + double(d[2].lab[k]);
-                        const double zero[3] = {0, 0, 0};
-                        refine = lab_distance(second, zero) > rs.adaptive_threshold;
-                    }
-                }
                 float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;
-                if (!refine) {
+                if (!needs_refinement(s, p)) {
                     if (!centre_first) store(p, kept[p], spec);
                     return;
                 }
-                Acc acc;
-                int have = 0;
-                if (centre_first) {
-                    if (spec) std::fill(spec, spec + N, 0.0f);
-                } else
-                    acc = kept[p], have = n0;
-                bool to_max = true;
-                if (step) {
-                    // The pixel's own first `step` filter samples decide whether it goes on.
-                    acc.spread = 0;
-                    sample_pixel(s, p, have, step - have, acc, spec, false, s.counters, false, true);
-                    have = step;
-                    to_max = acc.spread > rs.adaptive_threshold;
+                Acc acc = centre_first ? Acc{} : kept[p];
+                if (pooled) {
+                    TilePool& tp = tile_pool[size_t(tile)];
+                    const size_t first = tp.samples.size();
+                    first_of[p] = std::uint32_t(first);
+                    tp.samples.resize(first + size_t(rs.adaptive_spp));
+                    s.record = tp.samples.data() + first;
+                    if (rs.spectral) {
+                        tp.spectra.resize((first + size_t(rs.adaptive_spp)) * N);
+                        s.record_spectra = tp.spectra.data() + first * N;
+                    }
                 }
-                if (to_max) {
-                    sample_pixel(s, p, have, rs.adaptive_spp - have, acc, spec, false, s.counters);
-                    refined_to_max.fetch_add(1, std::memory_order_relaxed);
-                }
+                if (refine_pixel(s, p, acc, spec, s.counters)) refined_to_max.fetch_add(1, std::memory_order_relaxed);
                 refined.fetch_add(1, std::memory_order_relaxed);
-                store(p, acc, spec);
+                if (pooled) {
+                    TilePool& tp = tile_pool[size_t(tile)];
+                    count_of[p] = std::uint32_t(acc.w);
+                    tp.samples.resize(first_of[p] + count_of[p]);
+                    if (rs.spectral) tp.spectra.resize(tp.samples.size() * N);
+                    s.record = nullptr, s.record_spectra = nullptr;
+                }
+                store(p, acc, spec);  // the pixel's own estimate (pass 3 replaces it when pooling)
+            });
+            progress.advance();
+        }
+    };
+    // Pass 3: each refined pixel p from the samples x of every refined pixel q with
+    // |q − p| < 2 r (the filter radius; no other pixel's samples reach p's filter), weighted by
+    // f_p(x) / Σ_q n_q pdf_q(x), the balance heuristic over the refined pixels as sampling
+    // techniques (Veach & Guibas, "Optimally combining sampling techniques for Monte Carlo
+    // rendering", SIGGRAPH 1995), normalised by the weights' sum. With no refined neighbour this is
+    // the pixel's own estimate.
+    const int reach = int(std::ceil(2 * rs.filter.radius)) - 1;
+    const auto pass3 = [&](const tbb::blocked_range<long>& range) {
+        Scratch& s = scratch.local();
+        if (!s.stack) s.stack = stack->clone();
+        struct Source {
+            const PooledSample* samples = nullptr;
+            const float* spectra = nullptr;
+            std::uint32_t count = 0;
+        };
+        std::vector<Source> window;
+        std::vector<double> inv_density, sum(N);
+        for (long tile = range.begin(); tile != range.end(); ++tile) {
+            if (grid.owner(tile, rs.tile_ranks) != rs.tile_rank) continue;
+            const int tx = int(tile % grid.tiles_x) * kRenderTile, ty = int(tile / grid.tiles_x) * kRenderTile;
+            const int x0 = std::max(0, tx - reach), x1 = std::min(res.width, tx + kRenderTile + reach);
+            const int y0 = std::max(0, ty - reach), y1 = std::min(res.height, ty + kRenderTile + reach);
+            bool any = false;
+            grid.for_each_pixel(tile, [&](size_t p) { any = any || count_of[p] != 0; });
+            if (!any) {
+                progress.advance();
+                continue;
+            }
+            const int ww = x1 - x0;
+            window.assign(size_t(ww) * size_t(y1 - y0), Source{});
+            // Another rank's refined pixels within reach: re-traced (their samples are the same
+            // pure functions of the seed, the pixel and the sample number).
+            s.halo.clear(), s.halo_spectra.clear();
+            std::vector<std::pair<size_t, std::uint32_t>> halo_at;  // window index, first halo sample
+            for (int y = y0; y < y1; ++y)
+                for (int x = x0; x < x1; ++x) {
+                    const size_t q = size_t(y) * size_t(res.width) + size_t(x),
+                                 wi = size_t(y - y0) * size_t(ww) + size_t(x - x0);
+                    if (rendered_here(q)) {
+                        if (!count_of[q]) continue;
+                        const TilePool& tp = tile_pool[size_t(grid.tile_of(q))];
+                        window[wi] = {tp.samples.data() + first_of[q],
+                                      rs.spectral ? tp.spectra.data() + size_t(first_of[q]) * N : nullptr, count_of[q]};
+                    } else if (needs_refinement(s, q)) {
+                        const size_t first = s.halo.size();
+                        s.halo.resize(first + size_t(rs.adaptive_spp));
+                        s.record = s.halo.data() + first;
+                        if (rs.spectral) {
+                            s.halo_spectra.resize((first + size_t(rs.adaptive_spp)) * N);
+                            s.record_spectra = s.halo_spectra.data() + first * N;
+                            s.halo_sum.assign(N, 0.0f);
+                        }
+                        Acc acc;
+                        refine_pixel(s, q, acc, rs.spectral ? s.halo_sum.data() : nullptr, s.uncounted);
+                        s.record = nullptr, s.record_spectra = nullptr;
+                        s.halo.resize(first + size_t(acc.w));
+                        if (rs.spectral) s.halo_spectra.resize(s.halo.size() * N);
+                        halo_at.emplace_back(wi, std::uint32_t(first));
+                        window[wi].count = std::uint32_t(acc.w);
+                    }
+                }
+            for (const auto& [wi, first] : halo_at) {  // pointers once the halo has stopped growing
+                window[wi].samples = s.halo.data() + first;
+                if (rs.spectral) window[wi].spectra = s.halo_spectra.data() + size_t(first) * N;
+            }
+            // Each window sample's density Σ_q n_q |pdf_q|; complete for every sample that lies
+            // in the filter of one of this tile's pixels (its techniques all lie in the window).
+            const double r = rs.filter.radius;
+            const auto density = [&](const PooledSample& k) {
+                double d = 0;
+                const int qx0 = std::max(x0, int(std::ceil(k.x - 0.5 - r))),
+                          qx1 = std::min(x1 - 1, int(std::floor(k.x - 0.5 + r)));
+                const int qy0 = std::max(y0, int(std::ceil(k.y - 0.5 - r))),
+                          qy1 = std::min(y1 - 1, int(std::floor(k.y - 0.5 + r)));
+                for (int qy = qy0; qy <= qy1; ++qy) {
+                    const double py = std::abs(filter.signed_pdf(k.y - (qy + 0.5)));
+                    if (py == 0) continue;
+                    for (int qx = qx0; qx <= qx1; ++qx) {
+                        const std::uint32_t n = window[size_t(qy - y0) * size_t(ww) + size_t(qx - x0)].count;
+                        if (n) d += n * py * std::abs(filter.signed_pdf(k.x - (qx + 0.5)));
+                    }
+                }
+                return d;
+            };
+            std::vector<std::uint32_t> density_at(window.size());
+            inv_density.clear();
+            for (size_t wi = 0; wi < window.size(); ++wi) {
+                density_at[wi] = std::uint32_t(inv_density.size());
+                for (std::uint32_t i = 0; i < window[wi].count; ++i) {
+                    const double d = density(window[wi].samples[i]);
+                    inv_density.push_back(d > 0 ? 1 / d : 0.0);
+                }
+            }
+            grid.for_each_pixel(tile, [&](size_t p) {
+                if (!count_of[p]) return;
+                const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
+                double num[3] = {0, 0, 0}, den = 0;
+                if (rs.spectral) std::fill(sum.begin(), sum.end(), 0.0);
+                for (int qy = std::max(y0, y - reach); qy <= std::min(y1 - 1, y + reach); ++qy)
+                    for (int qx = std::max(x0, x - reach); qx <= std::min(x1 - 1, x + reach); ++qx) {
+                        const size_t wi = size_t(qy - y0) * size_t(ww) + size_t(qx - x0);
+                        const Source& src = window[wi];
+                        for (std::uint32_t i = 0; i < src.count; ++i) {
+                            const PooledSample& k = src.samples[i];
+                            const double fy = filter.signed_pdf(k.y - (y + 0.5));
+                            if (fy == 0) continue;
+                            const double wq = filter.signed_pdf(k.x - (x + 0.5)) * fy * inv_density[density_at[wi] + i];
+                            if (wq == 0) continue;
+                            for (int c = 0; c < 3; ++c) num[c] += wq * k.xyz[c];
+                            den += wq;
+                            if (src.spectra)
+                                for (size_t j = 0; j < N; ++j) sum[j] += wq * src.spectra[size_t(i) * N + j];
+                        }
+                    }
+                // A filter with negative lobes can cancel the weights: keep the own estimate then.
+                if (!(den > 0)) return;
+                for (int c = 0; c < 3; ++c) res.xyz[3 * p + c] = float(num[c] / den);
+                if (rs.spectral)
+                    for (size_t j = 0; j < N; ++j) res.spectral[p * N + j] = float(sum[j] / den);
             });
             progress.advance();
         }
@@ -380,6 +552,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     tbb::task_arena arena(rs.threads > 0 ? rs.threads : tbb::task_arena::automatic);
     arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass1); });
     if (adaptive) arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass2); });
+    if (pooled) arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass3); });
     progress.finish();
     res.timings.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     res.timings.refined_pixels = refined.load();

@@ -74,10 +74,13 @@ struct RenderSettings {
     /// The defaults are the scene files' (render/scene_file.cpp, docs/render.md).
     int samples_per_pixel = 1;
     PixelFilter filter;
-    int adaptive_spp = 16;
+    int adaptive_spp = 8;
     int adaptive_step = 0;
     double adaptive_threshold = 12.0;
     AdaptiveTest adaptive_test = AdaptiveTest::Curvature;
+    /// With a centre first pass: each refined pixel is estimated from its own samples and those
+    /// of the refined pixels near it (render/renderer.cpp, pass 3); off = its own samples only.
+    bool adaptive_pool = true;
     /// adaptive_step when it is in use (between spp and adaptive_spp), else 0.
     int active_adaptive_step() const {
         return adaptive_step > samples_per_pixel && adaptive_step < adaptive_spp ? adaptive_step : 0;
@@ -89,13 +92,18 @@ struct RenderSettings {
     bool progress = false;
     std::vector<std::string> aovs;  ///< AOV names (render/aov.h: thickness_nm, hits, depth, film_id, normal)
     bool spectral = false;          ///< keep per-node spectral radiance (spectral EXR)
-    /// Distributed rendering: render only the tiles t with t % tile_ranks == tile_rank (the
-    /// others stay zero). Every pixel is computed the same way whichever rank renders it.
+    /// Distributed rendering: render only the tiles with TileGrid::owner(t, tile_ranks) ==
+    /// tile_rank (the others stay zero). Every pixel is computed the same way whichever rank
+    /// renders it.
     int tile_rank = 0, tile_ranks = 1;
 };
 
 /// The renderer's tile size and the tiles of an image (row-major), for distributed rendering.
 inline constexpr int kRenderTile = 16;
+/// Distributed rendering hands out square blocks of this many tiles a side (64 × 64 pixels):
+/// anti-aliasing reads a few pixels beyond a rank's own (the adaptive test's neighbours, the
+/// pooled samples), which a rank re-traces, and large blocks keep that margin small.
+inline constexpr int kOwnerBlockTiles = 4;
 struct TileGrid {
     int width, height, tiles_x, tiles_y;
     explicit TileGrid(int w, int h)
@@ -104,6 +112,17 @@ struct TileGrid {
           tiles_x((w + kRenderTile - 1) / kRenderTile),
           tiles_y((h + kRenderTile - 1) / kRenderTile) {}
     long count() const { return long(tiles_x) * tiles_y; }
+    /// The rank (of `ranks`) that renders tile t: its block's index, round-robin.
+    int owner(long t, int ranks) const {
+        if (ranks <= 1) return 0;
+        const long bx = (t % tiles_x) / kOwnerBlockTiles, by = (t / tiles_x) / kOwnerBlockTiles;
+        const long blocks_x = (tiles_x + kOwnerBlockTiles - 1) / kOwnerBlockTiles;
+        return int((by * blocks_x + bx) % ranks);
+    }
+    /// The tile holding pixel p.
+    long tile_of(size_t p) const {
+        return long(p / size_t(width)) / kRenderTile * tiles_x + long(p % size_t(width)) / kRenderTile;
+    }
     /// Calls f(pixel index) for every pixel of tile t, row by row.
     template <class F>
     void for_each_pixel(long t, F&& f) const {

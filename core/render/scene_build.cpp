@@ -233,8 +233,9 @@ std::vector<io::ImageAttribute> render_metadata(const SceneSettings& s, const Re
                    (rs.adaptive_test == AdaptiveTest::Contrast ? "to a neighbour" : "curvature") + " > " +
                    format_shortest(rs.adaptive_threshold) +
                    (rs.active_adaptive_step() ? ", in steps of " + std::to_string(rs.adaptive_step) : std::string()) +
-                   " (" + std::to_string(r.timings.refined_pixels) + " pixels, " +
-                   std::to_string(r.timings.refined_to_max) + " to the maximum)"
+                   (rs.adaptive_pool && rs.samples_per_pixel == 1 ? ", samples pooled" : std::string()) + " (" +
+                   std::to_string(r.timings.refined_pixels) + " pixels, " + std::to_string(r.timings.refined_to_max) +
+                   " to the maximum)"
              : std::string("off")},
         {"plateau:throughput_cutoff", rs.throughput_cutoff},
         {"plateau:shortcuts", shortcuts},

@@ -217,6 +217,7 @@ void parse_render(JsonObject o, SceneSettings& s) {
     r.adaptive_spp = int(o.get_int("adaptive_spp", r.adaptive_spp, 0, limits::kMaxSamplesPerPixel));
     r.adaptive_step = int(o.get_int("adaptive_step", r.adaptive_step, 0, limits::kMaxSamplesPerPixel));
     r.adaptive_threshold = o.get_number("adaptive_threshold", r.adaptive_threshold, 0, 1000);
+    r.adaptive_pool = o.get_bool("adaptive_pool", r.adaptive_pool);
     r.adaptive_test =
         o.get_choice("adaptive_test", adaptive_test_name(r.adaptive_test), {"curvature", "contrast"}) == "contrast"
             ? AdaptiveTest::Contrast
@@ -399,8 +400,9 @@ std::string settings_hash(const SceneSettings& s, const std::string& extra) {
         "spp=" + std::to_string(r.samples_per_pixel) + ",adaptive_spp=" + std::to_string(r.adaptive_spp) +
         ",adaptive_step=" + std::to_string(r.adaptive_step) +
         ",adaptive_threshold=" + format_shortest(r.adaptive_threshold) +
-        ",adaptive_test=" + adaptive_test_name(r.adaptive_test) + ",filter=" + r.filter.name() +
-        ",seed=" + std::to_string(r.seed) + ";" + thickness::format_thickness_params(s.thickness);
+        ",adaptive_test=" + adaptive_test_name(r.adaptive_test) + ",adaptive_pool=" + (r.adaptive_pool ? "1" : "0") +
+        ",filter=" + r.filter.name() + ",seed=" + std::to_string(r.seed) + ";" +
+        thickness::format_thickness_params(s.thickness);
     const std::string text = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n" + effective +
                              "\n" + extra + "\nplateau " + PLATEAU_VERSION_STRING;
     std::uint64_t h = 0xcbf29ce484222325ull;

@@ -185,7 +185,7 @@ int run_images(const ImagesOptions& o) {
 
 // plateau study aa — anti-aliasing settings against a many-sample reference of the same scene.
 struct AaOptions {
-    std::string scene, preset, size = "1920x1080", configs = "1,1+16,1+4+16,4,16", csv;
+    std::string scene, preset, size = "1920x1080", configs = "1,1+8,1+16,1+4+8,4,16", csv;
     std::vector<std::string> sets;
     int reference_spp = 256, tile_fraction = 8;
 };
@@ -237,7 +237,7 @@ int run_aa(const AaOptions& o) {
     const render::BuiltScene b = render::build_scene(s);
     std::string why;
     const auto scheme = render::make_scene_scheme(s, b, s.scheme, &why);
-    // Every tile_fraction-th tile (render/renderer.h: the tiles of one rank out of K), spread
+    // Every tile_fraction-th block of tiles (render/renderer.h: the blocks of one rank out of K), spread
     // over the whole image at its full resolution, so a many-sample reference stays affordable.
     const auto render = [&](int spp, int adaptive, int step) {
         render::RenderSettings rs = s.render;
@@ -251,13 +251,13 @@ int run_aa(const AaOptions& o) {
     const render::RenderResult ref = render(o.reference_spp, 0, 0);
     const render::TileGrid grid(ref.width, ref.height);
     std::vector<size_t> pixels;
-    for (long t = 0; t < grid.count(); t += o.tile_fraction)
-        grid.for_each_pixel(t, [&](size_t p) { pixels.push_back(p); });
+    for (long t = 0; t < grid.count(); ++t)
+        if (grid.owner(t, o.tile_fraction) == 0) grid.for_each_pixel(t, [&](size_t p) { pixels.push_back(p); });
     const io::ImageLook look = render::display_look(ref, s.output);
     const std::string view = render::ocio_view_name(s.output.view);
     std::printf(
         "study aa: %s, %dx%d, scheme %s, filter %s, %s test at %g, view %s, exposure %+.2f; reference %d spp; %zu "
-        "pixels (every %d-th tile)\n",
+        "pixels (every %d-th 64x64 block)\n",
         s.name.c_str(), ref.width, ref.height, scheme->name().c_str(), s.render.filter.name().c_str(),
         render::adaptive_test_name(s.render.adaptive_test), s.render.adaptive_threshold, view.c_str(),
         look.exposure_stops, o.reference_spp, pixels.size(), o.tile_fraction);
@@ -329,7 +329,7 @@ void register_study_images(CLI::App& root, Action& chosen) {
                    "N+S+M (S first, M where those S differ)")
         ->capture_default_str();
     aa->add_option("--reference-spp", a->reference_spp, "samples per pixel of the reference")->capture_default_str();
-    aa->add_option("--tile-fraction", a->tile_fraction, "study every K-th 16x16 tile (1 = the whole image)")
+    aa->add_option("--tile-fraction", a->tile_fraction, "study every K-th 64x64 block (1 = the whole image)")
         ->capture_default_str();
     aa->add_option("--csv", a->csv, "write the table as CSV");
     aa->callback([&chosen, a] { chosen = [a] { return run_aa(*a); }; });

@@ -30,24 +30,26 @@ render::RenderResult render_distributed(const render::CameraSettings& camera, co
     const size_t ns = r.spectral_lambda_nm.size();
     // My tiles, in tile order: xyz, AOVs, spectral per pixel; then my two counters.
     std::vector<float> mine;
-    for (long t = mpi::rank(); t < grid.count(); t += mpi::size())
-        grid.for_each_pixel(t, [&](size_t p) {
-            for (int c = 0; c < 3; ++c) mine.push_back(r.xyz[3 * p + size_t(c)]);
-            for (const auto& a : r.aovs) mine.push_back(a.second[p]);
-            for (size_t k = 0; k < ns; ++k) mine.push_back(r.spectral[p * ns + k]);
-        });
+    for (long t = 0; t < grid.count(); ++t)
+        if (grid.owner(t, mpi::size()) == mpi::rank())
+            grid.for_each_pixel(t, [&](size_t p) {
+                for (int c = 0; c < 3; ++c) mine.push_back(r.xyz[3 * p + size_t(c)]);
+                for (const auto& a : r.aovs) mine.push_back(a.second[p]);
+                for (size_t k = 0; k < ns; ++k) mine.push_back(r.spectral[p * ns + k]);
+            });
     const std::vector<float> all = mpi::gather_floats(mine);
     // The counters travel as integers (a float is exact only to 2^24 hits).
     const std::vector<std::int64_t> counts = mpi::gather_int64s({r.timings.film_hits, r.timings.terminated_early});
     if (mpi::is_root()) {
         size_t i = 0;
         for (int k = 0; k < mpi::size(); ++k)
-            for (long t = k; t < grid.count(); t += mpi::size())
-                grid.for_each_pixel(t, [&](size_t p) {
-                    for (int c = 0; c < 3; ++c) r.xyz[3 * p + size_t(c)] = all[i++];
-                    for (auto& a : r.aovs) a.second[p] = all[i++];
-                    for (size_t s = 0; s < ns; ++s) r.spectral[p * ns + s] = all[i++];
-                });
+            for (long t = 0; t < grid.count(); ++t)
+                if (grid.owner(t, mpi::size()) == k)
+                    grid.for_each_pixel(t, [&](size_t p) {
+                        for (int c = 0; c < 3; ++c) r.xyz[3 * p + size_t(c)] = all[i++];
+                        for (auto& a : r.aovs) a.second[p] = all[i++];
+                        for (size_t s = 0; s < ns; ++s) r.spectral[p * ns + s] = all[i++];
+                    });
         PLATEAU_CHECK(i == all.size() && counts.size() == 2 * size_t(mpi::size()));
         r.timings.film_hits = r.timings.terminated_early = 0;
         for (size_t k = 0; k < counts.size(); k += 2)

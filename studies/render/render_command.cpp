@@ -272,8 +272,9 @@ int run_render(const RenderOptions& o) {
             if (stepped)
                 std::printf(", %d in %lld (%.1f%%)", rs.adaptive_spp, r.timings.refined_to_max,
                             100.0 * double(r.timings.refined_to_max) / npix);
-            std::printf(", %.2f rays per pixel, %s test\n", double(r.timings.rays) / npix,
-                        render::adaptive_test_name(rs.adaptive_test));
+            std::printf(", %.2f rays per pixel, %s test%s\n", double(r.timings.rays) / npix,
+                        render::adaptive_test_name(rs.adaptive_test),
+                        rs.adaptive_pool && rs.samples_per_pixel == 1 ? ", samples pooled" : "");
         }
         if (s.stereo.on())
             std::printf("  stereo %s: eye separation %g, convergence distance %g (off-axis, shifted sensor)\n",

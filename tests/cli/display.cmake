@@ -65,7 +65,7 @@ plateau_cli_test(render_bad_filter EXIT 2 STDERR "render.filter: 'sinc': unknown
   ARGS render --preset hypercube --size 48x27 --set render.filter=sinc)
 plateau_cli_test(render_spp_and_old_name EXIT 2 STDERR "render.samples_per_pixel: give render.spp or its older name" NOT_EXISTS hypercube.png
   ARGS render --preset hypercube --size 48x27 --set render.spp=2 --set render.samples_per_pixel=2)
-plateau_cli_test(render_anti_aliasing_reported EXIT 0 STDOUT "anti-aliasing: blackman-harris:1.5 filter, 1 spp, the centre, refined to 16 in [0-9]+ pixels"
+plateau_cli_test(render_anti_aliasing_reported EXIT 0 STDOUT "anti-aliasing: blackman-harris:1.5 filter, 1 spp, the centre, refined to 8 in [0-9]+ pixels"
   EXISTS hypercube.png ARGS render --preset hypercube --size 48x27 --quiet)
 plateau_cli_test(study_aa_table EXIT 0 STDOUT "  4\\+16 +[0-9.]+ +[0-9.]+% +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+"
   ARGS study aa --preset hypercube --size 64x36 --configs 1,4+16 --reference-spp 32 --tile-fraction 2)
@@ -73,9 +73,9 @@ plateau_cli_test(study_aa_stepped EXIT 0 STDOUT "  1\\+4\\+16 +[0-9.]+ +[0-9.]+%
   ARGS study aa --preset hypercube --size 64x36 --configs 1+4+16 --reference-spp 32 --tile-fraction 2)
 plateau_cli_test(study_aa_bad_step EXIT 2 STDERR "--configs: '1\\+16\\+8': the step must lie between the first pass and the total"
   ARGS study aa --preset hypercube --size 64x36 --configs 1+16+8)
-plateau_cli_test(render_anti_aliasing_steps_reported EXIT 0 STDOUT "the centre, refined to 4 in [0-9]+ pixels \\([0-9.]+%\\), 16 in [0-9]+"
+plateau_cli_test(render_anti_aliasing_steps_reported EXIT 0 STDOUT "the centre, refined to 4 in [0-9]+ pixels \\([0-9.]+%\\), 8 in [0-9]+"
   EXISTS hypercube.png ARGS render --preset hypercube --size 48x27 --quiet --set render.adaptive_step=4)
-plateau_cli_test(render_bad_adaptive_step EXIT 2 STDERR "render.adaptive_step.*16: must lie between render.spp \\(1\\) and render.adaptive_spp \\(16\\), or be 0" NOT_EXISTS hypercube.png
+plateau_cli_test(render_bad_adaptive_step EXIT 2 STDERR "render.adaptive_step.*16: must lie between render.spp \\(1\\) and render.adaptive_spp \\(8\\), or be 0" NOT_EXISTS hypercube.png
   ARGS render --preset hypercube --size 48x27 --set render.adaptive_step=16)
 plateau_cli_test(render_bad_adaptive_test EXIT 2 STDERR "render.adaptive_test.*variance" NOT_EXISTS hypercube.png
   ARGS render --preset hypercube --size 48x27 --set render.adaptive_test=variance)

@@ -182,32 +182,46 @@ struct HorizonScene {
 };
 
 // Anti-aliasing (render/pixel_samples.h): the adaptive pass decides from first-pass values only,
-// so splitting the image into tiles across ranks renders every pixel the same.
+// and the pooled pass re-traces the refined pixels of other ranks it reads, so splitting the image
+// into blocks of tiles across ranks renders every pixel the same, spectra included.
 TEST(AntiAliasing, AdaptiveImageIsBitIdenticalForAnyTileSplit) {
-    const HorizonScene h;
+    HorizonScene h;
+    h.cam.width = 150, h.cam.height = 100;  // 3 × 2 blocks of 64 × 64: each rank borders the others
     const FilmScene& scene = h.scene;
     const CameraSettings& cam = h.cam;
     auto s = spectral::make_scheme("uniform8", {});
-    // The defaults (the centre, refined to 16), two steps (4, then 16), and a 2-sample first pass.
-    RenderSettings dflt, stepped, two;
+    // The defaults (the centre, refined, pooled), two steps, own samples only, a 2-sample first
+    // pass, and the pooled spectra.
+    RenderSettings dflt, stepped, own, two, spectra;
     stepped.adaptive_step = 4;
+    own.adaptive_pool = false;
     two.samples_per_pixel = 2;
-    for (const RenderSettings& whole : {dflt, stepped, two}) {
+    spectra.spectral = true;
+    for (const RenderSettings& whole : {dflt, stepped, own, two, spectra}) {
         ASSERT_GT(whole.adaptive_spp, whole.samples_per_pixel);
         const auto a = render_image(cam, scene, *s, whole);
         EXPECT_GT(a.timings.refined_pixels, 0);
         EXPECT_LT(a.timings.refined_pixels, long(cam.width) * cam.height);
         const TileGrid grid(cam.width, cam.height);
+        const size_t n = a.spectral_lambda_nm.size();
         for (int rank = 0; rank < 3; ++rank) {
             RenderSettings part = whole;
             part.tile_rank = rank, part.tile_ranks = 3;
             part.threads = 1 + rank % 2;
             const auto b = render_image(cam, scene, *s, part);
-            for (long t = rank; t < grid.count(); t += 3)
-                grid.for_each_pixel(t, [&](size_t p) {
-                    EXPECT_EQ(0, std::memcmp(&a.xyz[3 * p], &b.xyz[3 * p], 3 * sizeof(float)))
-                        << whole.samples_per_pixel << "+" << whole.adaptive_step << " " << rank << " " << p;
-                });
+            long checked = 0;
+            for (long t = 0; t < grid.count(); ++t)
+                if (grid.owner(t, 3) == rank)
+                    grid.for_each_pixel(t, [&](size_t p) {
+                        ++checked;
+                        EXPECT_EQ(0, std::memcmp(&a.xyz[3 * p], &b.xyz[3 * p], 3 * sizeof(float)))
+                            << whole.samples_per_pixel << "+" << whole.adaptive_step << " pool " << whole.adaptive_pool
+                            << " rank " << rank << " pixel " << p;
+                        if (n) {
+                            EXPECT_EQ(0, std::memcmp(&a.spectral[n * p], &b.spectral[n * p], n * sizeof(float))) << p;
+                        }
+                    });
+            EXPECT_GT(checked, 0) << rank;
         }
     }
 }
@@ -237,7 +251,7 @@ TEST(AntiAliasing, UnrefinedPixelsAreTheirCentresAndStepsRefineNoMore) {
 }
 
 // The sub-pixel samples converge: against a 256-sample reference with the same filter, the
-// default (the centre, refined to 16 filter samples where neighbours differ) is much closer than
+// default (the centre, refined to 8 pooled filter samples where neighbours differ) is much closer than
 // the pixel centres. A box filter
 // over a pixel is its average radiance (Pharr, Jakob & Humphreys, PBR 4th ed., §8.8), which
 // Owen-scrambled Sobol points integrate at O(N^-3/4) or better for a piecewise smooth image
@@ -269,6 +283,45 @@ TEST(AntiAliasing, DefaultSamplesConvergeTowardsTheManySampleReference) {
     }
     EXPECT_GT(err_c, 0);
     EXPECT_LT(err_d, 0.35 * err_c) << err_d << " vs " << err_c;
+}
+
+// Pooling: a refined pixel's samples also estimate its refined neighbours' pixels (their filters
+// overlap), each weighted by the balance heuristic over the refined pixels that could have drawn
+// it (Veach & Guibas, SIGGRAPH 1995: unbiased whenever the pixel's own density covers its
+// filter). Against a 256-sample reference with the same filter, 8 pooled samples per refined pixel
+// come closer than 8 of its own, and unrefined pixels stay their centres either way.
+TEST(AntiAliasing, PooledSamplesAreCloserToTheReferenceThanOwnSamples) {
+    Planes planes;
+    planes.z = {0};
+    RayTracer tracer(&planes, nullptr);
+    HalfSky sky;
+    FilmScene scene{&tracer, &sky,
+                    [](int, const V3d& p) { return 300 + 250 * std::sin(40 * p.x) * std::cos(30 * p.y); }};
+    CameraSettings cam;
+    cam.position = V3d(0.2, -2, 0.5);
+    cam.look_at = V3d(0, 0, 0);
+    cam.up = V3d(0, 0, 1);
+    cam.fov_deg = 60;
+    cam.width = 64, cam.height = 40;
+    auto s = spectral::make_scheme("uniform8", {});
+    RenderSettings ref, pooled, own;
+    ref.samples_per_pixel = 256, ref.adaptive_spp = 0;
+    pooled.adaptive_spp = own.adaptive_spp = 8;
+    pooled.adaptive_threshold = own.adaptive_threshold = 2;  // refine most of the image
+    own.adaptive_pool = false;
+    const auto r = render_image(cam, scene, *s, ref), a = render_image(cam, scene, *s, pooled),
+               b = render_image(cam, scene, *s, own);
+    ASSERT_EQ(a.timings.refined_pixels, b.timings.refined_pixels);
+    ASSERT_GT(a.timings.refined_pixels, long(cam.width) * cam.height / 2);
+    double err_a = 0, err_b = 0;
+    long same = 0;
+    for (size_t i = 1; i < r.xyz.size(); i += 3) {
+        err_a += std::abs(double(a.xyz[i]) - r.xyz[i]);
+        err_b += std::abs(double(b.xyz[i]) - r.xyz[i]);
+        same += a.xyz[i] == b.xyz[i];
+    }
+    EXPECT_LT(err_a, 0.8 * err_b) << err_a << " vs " << err_b;
+    EXPECT_GE(same, long(cam.width) * cam.height - a.timings.refined_pixels);
 }
 
 // A daylight sky whose display lightness L* (render/pixel_samples.h: CIELAB of XYZ/(1 + Y)) is

@@ -88,10 +88,10 @@ TEST(SceneFile, StereoKeys) {
 
 TEST(SceneFile, AntiAliasingIsOnByDefaultAndTheOldSampleKeyStillWorks) {
     // One rule: scene files, presets and the library's RenderSettings share the defaults (the
-    // pixel centre, then 16 filter samples where the display colour differs by more than 12).
+    // pixel centre, then 8 pooled filter samples where the display colour bends by more than 12).
     const RenderSettings library;
     EXPECT_EQ(library.samples_per_pixel, 1);
-    EXPECT_EQ(library.adaptive_spp, 16);
+    EXPECT_EQ(library.adaptive_spp, 8);
     EXPECT_EQ(library.adaptive_step, 0);
     EXPECT_EQ(library.adaptive_threshold, 12.0);
     EXPECT_EQ(library.adaptive_test, AdaptiveTest::Curvature);
