@@ -442,7 +442,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             std::uint32_t count = 0;
         };
         std::vector<Source> window;
-        std::vector<double> inv_density, sum(N);
+        std::vector<double> acc_xyz, acc_w, acc_spec;  // this tile's pooled sums
         for (long tile = range.begin(); tile != range.end(); ++tile) {
             if (grid.owner(tile, rs.tile_ranks) != rs.tile_rank) continue;
             const int tx = int(tile % grid.tiles_x) * kRenderTile, ty = int(tile / grid.tiles_x) * kRenderTile;
@@ -491,60 +491,69 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                 window[wi].samples = s.halo.data() + first;
                 if (rs.spectral) window[wi].spectra = s.halo_spectra.data() + size_t(first) * N;
             }
-            // Each window sample's density Σ_q n_q |pdf_q|; complete for every sample that lies
-            // in the filter of one of this tile's pixels (its techniques all lie in the window).
+            // Scatter each window sample into the refined pixels of this tile whose filters hold
+            // it: its 1D densities towards the (at most ⌈2r⌉) pixel centres per axis around it give
+            // both its density Σ_q n_q |pdf_q| over the window's refined pixels q (complete for a
+            // sample in the filter of a pixel of this tile: all its techniques lie in the window)
+            // and its weights f_p / density. Window order, so the sums are deterministic.
             const double r = rs.filter.radius;
-            const auto density = [&](const PooledSample& k) {
-                double d = 0;
-                const int qx0 = std::max(x0, int(std::ceil(k.x - 0.5 - r))),
-                          qx1 = std::min(x1 - 1, int(std::floor(k.x - 0.5 + r)));
-                const int qy0 = std::max(y0, int(std::ceil(k.y - 0.5 - r))),
-                          qy1 = std::min(y1 - 1, int(std::floor(k.y - 0.5 + r)));
-                for (int qy = qy0; qy <= qy1; ++qy) {
-                    const double py = std::abs(filter.signed_pdf(k.y - (qy + 0.5)));
-                    if (py == 0) continue;
-                    for (int qx = qx0; qx <= qx1; ++qx) {
-                        const std::uint32_t n = window[size_t(qy - y0) * size_t(ww) + size_t(qx - x0)].count;
-                        if (n) d += n * py * std::abs(filter.signed_pdf(k.x - (qx + 0.5)));
+            const int span = int(std::ceil(2 * r)) + 1;
+            acc_xyz.assign(size_t(kRenderTile) * kRenderTile * 3, 0.0);
+            acc_w.assign(size_t(kRenderTile) * kRenderTile, 0.0);
+            if (rs.spectral) acc_spec.assign(size_t(kRenderTile) * kRenderTile * N, 0.0);
+            double fx[12], fy[12];  // span ≤ 9 for the largest radius, 4
+            for (size_t wi = 0; wi < window.size(); ++wi)
+                for (std::uint32_t i = 0; i < window[wi].count; ++i) {
+                    const PooledSample& k = window[wi].samples[i];
+                    const int bx = int(std::ceil(k.x - 0.5 - r)), by = int(std::ceil(k.y - 0.5 - r));
+                    for (int j = 0; j < span; ++j) {
+                        fx[j] = filter.signed_pdf(k.x - (bx + j + 0.5));
+                        fy[j] = filter.signed_pdf(k.y - (by + j + 0.5));
+                    }
+                    double density = 0;
+                    bool reaches_tile = false;
+                    for (int jy = 0; jy < span; ++jy) {
+                        const int qy = by + jy;
+                        if (qy < y0 || qy >= y1 || fy[jy] == 0) continue;
+                        for (int jx = 0; jx < span; ++jx) {
+                            const int qx = bx + jx;
+                            if (qx < x0 || qx >= x1 || fx[jx] == 0) continue;
+                            const std::uint32_t n = window[size_t(qy - y0) * size_t(ww) + size_t(qx - x0)].count;
+                            if (!n) continue;
+                            density += n * std::abs(fx[jx] * fy[jy]);
+                            reaches_tile = reaches_tile ||
+                                           (qx >= tx && qx < tx + kRenderTile && qy >= ty && qy < ty + kRenderTile);
+                        }
+                    }
+                    if (!reaches_tile) continue;
+                    const double inv = 1 / density;
+                    for (int jy = 0; jy < span; ++jy) {
+                        const int qy = by + jy;
+                        if (qy < ty || qy >= ty + kRenderTile || qy >= res.height || fy[jy] == 0) continue;
+                        for (int jx = 0; jx < span; ++jx) {
+                            const int qx = bx + jx;
+                            if (qx < tx || qx >= tx + kRenderTile || qx >= res.width || fx[jx] == 0) continue;
+                            if (!window[size_t(qy - y0) * size_t(ww) + size_t(qx - x0)].count) continue;
+                            const double wq = fx[jx] * fy[jy] * inv;
+                            const size_t li = size_t(qy - ty) * kRenderTile + size_t(qx - tx);
+                            for (int c = 0; c < 3; ++c) acc_xyz[3 * li + size_t(c)] += wq * k.xyz[c];
+                            acc_w[li] += wq;
+                            if (window[wi].spectra)
+                                for (size_t j = 0; j < N; ++j)
+                                    acc_spec[li * N + j] += wq * window[wi].spectra[size_t(i) * N + j];
+                        }
                     }
                 }
-                return d;
-            };
-            std::vector<std::uint32_t> density_at(window.size());
-            inv_density.clear();
-            for (size_t wi = 0; wi < window.size(); ++wi) {
-                density_at[wi] = std::uint32_t(inv_density.size());
-                for (std::uint32_t i = 0; i < window[wi].count; ++i) {
-                    const double d = density(window[wi].samples[i]);
-                    inv_density.push_back(d > 0 ? 1 / d : 0.0);
-                }
-            }
             grid.for_each_pixel(tile, [&](size_t p) {
                 if (!count_of[p]) return;
                 const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
-                double num[3] = {0, 0, 0}, den = 0;
-                if (rs.spectral) std::fill(sum.begin(), sum.end(), 0.0);
-                for (int qy = std::max(y0, y - reach); qy <= std::min(y1 - 1, y + reach); ++qy)
-                    for (int qx = std::max(x0, x - reach); qx <= std::min(x1 - 1, x + reach); ++qx) {
-                        const size_t wi = size_t(qy - y0) * size_t(ww) + size_t(qx - x0);
-                        const Source& src = window[wi];
-                        for (std::uint32_t i = 0; i < src.count; ++i) {
-                            const PooledSample& k = src.samples[i];
-                            const double fy = filter.signed_pdf(k.y - (y + 0.5));
-                            if (fy == 0) continue;
-                            const double wq = filter.signed_pdf(k.x - (x + 0.5)) * fy * inv_density[density_at[wi] + i];
-                            if (wq == 0) continue;
-                            for (int c = 0; c < 3; ++c) num[c] += wq * k.xyz[c];
-                            den += wq;
-                            if (src.spectra)
-                                for (size_t j = 0; j < N; ++j) sum[j] += wq * src.spectra[size_t(i) * N + j];
-                        }
-                    }
+                const size_t li = size_t(y - ty) * kRenderTile + size_t(x - tx);
+                const double den = acc_w[li];
                 // A filter with negative lobes can cancel the weights: keep the own estimate then.
                 if (!(den > 0)) return;
-                for (int c = 0; c < 3; ++c) res.xyz[3 * p + c] = float(num[c] / den);
+                for (int c = 0; c < 3; ++c) res.xyz[3 * p + c] = float(acc_xyz[3 * li + size_t(c)] / den);
                 if (rs.spectral)
-                    for (size_t j = 0; j < N; ++j) res.spectral[p * N + j] = float(sum[j] / den);
+                    for (size_t j = 0; j < N; ++j) res.spectral[p * N + j] = float(acc_spec[li * N + j] / den);
             });
             progress.advance();
         }
