@@ -255,13 +255,14 @@ Written render_plate(const FiguresOptions& o, const std::string& preset, const s
     const render::BuiltScene built = render::build_scene(s);
     const auto scheme = render::make_scene_scheme(s, s.scheme);
     const render::RenderResult r = render_distributed(s.camera, built.scene(), *scheme, s.render);
-    // How the picture was sampled, in words: "the pixel centre, 16 samples where neighbours
-    // differ", or "N samples per pixel[, up to M where neighbours differ]".
+    // How the picture was sampled, in words: "the pixel centre, 8 pooled samples where
+    // neighbours differ", or "N samples per pixel[, up to M where neighbours differ]".
     const auto& rs = s.render;
     std::string sampling = rs.samples_per_pixel == 1 ? std::string("the pixel centre")
                                                      : std::to_string(rs.samples_per_pixel) + " samples per pixel";
     if (rs.adaptive_spp > rs.samples_per_pixel)
         sampling += (rs.samples_per_pixel == 1 ? ", " : ", up to ") + std::to_string(rs.adaptive_spp) +
+                    (rs.samples_per_pixel == 1 && rs.adaptive_pool ? " pooled" : "") +
                     " samples where neighbours differ";
     char how[400];
     std::snprintf(how, sizeof how, " Preset %s, %dx%d, scheme %s, %s (%s filter), sRGB / %s, exposure %+.1f.",
