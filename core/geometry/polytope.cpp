@@ -1,5 +1,7 @@
 #include "geometry/polytope.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -397,9 +399,13 @@ void PolytopeCluster::place_and_measure_volumes() {
     const double s3 = std::pow(m_placement.scale, 3);
     const size_t n = m_regions.size();
     std::vector<double> v(n, 0.0);
+    // The films' integrals in parallel (the 120cell's 720 take 50 ms on one core), summed into
+    // the regions in film order.
+    std::vector<FluxAndArea> fa(m_films.size());
+    tbb::parallel_for(size_t(0), m_films.size(), [&](size_t f) { fa[f] = local_flux_and_area(int(f), 0, 16); });
     for (size_t f = 0; f < m_films.size(); ++f) {
-        const double flux = local_flux(static_cast<int>(f), 0, 16);
-        m_films[f].area = local_flux(static_cast<int>(f), 0, 16, true) * std::pow(m_placement.scale, 2);
+        const double flux = fa[f].flux;
+        m_films[f].area = fa[f].area * std::pow(m_placement.scale, 2);
         v[m_films[f].region_front] += flux / 3;
         v[m_films[f].region_back] -= flux / 3;
     }
@@ -439,6 +445,11 @@ void PolytopeCluster::arc_point(int border, double s, Vec4& x, Vec4& dx) const {
 }
 
 double PolytopeCluster::local_flux(int film, int levels, int order, bool area) const {
+    const FluxAndArea fa = local_flux_and_area(film, levels, order);
+    return area ? fa.area : fa.flux;
+}
+
+PolytopeCluster::FluxAndArea PolytopeCluster::local_flux_and_area(int film, int levels, int order) const {
     std::vector<double> gx, gw;
     detail::gauss_legendre_01(order, gx, gw);
     const FilmSurface& surf = m_local[film].surface;
@@ -463,7 +474,7 @@ double PolytopeCluster::local_flux(int film, int levels, int order, bool area) c
         }
         tris.swap(next);
     }
-    double sum = 0;
+    FluxAndArea sum;
     for (const Tri& t : tris) {
         const Vec4 e1 = t.y1 - t.y0, e2 = t.y2 - t.y0;
         for (int a = 0; a < order; ++a)
@@ -476,7 +487,9 @@ double PolytopeCluster::local_flux(int film, int levels, int order, bool area) c
                 const Vec4 Xu = (1 / L) * (e1 - X.dot(e1) * X), Xv = (1 / L) * (e2 - X.dot(e2) * X);
                 const Vec3 P = stereographic(X);
                 const Vec3 dA = stereographic_derivative(X, Xu).cross(stereographic_derivative(X, Xv));
-                sum += gw[a] * gw[b] * xi * (area ? 1.0 : P.dot(surf.normal_at(P).normalized())) * dA.length();
+                const double w = gw[a] * gw[b] * xi, da = dA.length();
+                sum.flux += w * P.dot(surf.normal_at(P).normalized()) * da;
+                sum.area += w * 1.0 * da;
             }
     }
     return sum;

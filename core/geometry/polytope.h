@@ -92,6 +92,11 @@ private:
     void measure_borders();
     /// ∫ p·n dA over a film in local coordinates (n front → back); ∫ dA (its area) when `area`.
     double local_flux(int film, int levels, int order, bool area = false) const;
+    /// Both integrals from one set of quadrature points.
+    struct FluxAndArea {
+        double flux = 0, area = 0;
+    };
+    FluxAndArea local_flux_and_area(int film, int levels, int order) const;
     /// Point of a border arc at fraction s on S³ and its tangent (d/ds).
     void arc_point(int border, double s, Vec4& x, Vec4& dx) const;
 
