@@ -141,14 +141,20 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     res.environment = scene.environment->describe();
     res.nodes = scheme.nodes_per_evaluation();
     const size_t npix = size_t(res.width) * size_t(res.height);
-    res.xyz.assign(npix * 3, 0.0f);
-    // One plane per AOV channel, in channel order.
+    // The image's planes, zeroed on all cores at once (fresh pages cost a fault and a clear each,
+    // ~100 MB for a 1080p frame with its AOVs): colour, one plane per AOV channel in channel
+    // order, and the spectra.
     for (Aov a : aovs)
-        for (const auto& name : aov_channel_names(a)) res.aovs.emplace_back(name, std::vector<float>(npix, 0.0f));
-    if (rs.spectral) {
-        res.spectral_lambda_nm.assign(spectral_nodes.begin(), spectral_nodes.end());
-        res.spectral.assign(npix * N, 0.0f);
-    }
+        for (const auto& name : aov_channel_names(a)) res.aovs.emplace_back(name, std::vector<float>{});
+    if (rs.spectral) res.spectral_lambda_nm.assign(spectral_nodes.begin(), spectral_nodes.end());
+    tbb::parallel_for(size_t(0), res.aovs.size() + 2, [&](size_t k) {
+        if (k == 0)
+            res.xyz.assign(npix * 3, 0.0f);
+        else if (k == 1)
+            res.spectral.assign(rs.spectral ? npix * N : 0, 0.0f);
+        else
+            res.aovs[k - 2].second.assign(npix, 0.0f);
+    });
 
     const TileGrid grid(res.width, res.height);
     const long ntiles = grid.count();
@@ -200,9 +206,11 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
         float spread = 0;  // largest lab_distance (display_lab) of a sample from the first sample
     };
     // What pass 2 decides from, per pixel: the first pass's display_lab mean and spread.
+    // Trivial, so the per-pixel arrays below are not cleared on one thread before the passes:
+    // their pages are first touched in parallel by pass 1, which writes every own pixel.
     struct Decision {
-        float lab[3] = {0, 0, 0};
-        float spread = 0;
+        float lab[3];
+        float spread;
     };
     // Samples [first, first + count) of pixel p into `acc` (and, weighted, into `spec`); the
     // first-hit AOVs from sample 0 when `aov`.
@@ -306,7 +314,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     };
     // Pass 1 stores a centre-first pixel at once (a refined one starts afresh); a pixel whose
     // first pass has several samples keeps its sums for pass 2 to add to.
-    std::vector<Decision> decisions(adaptive ? npix : 0);
+    const std::unique_ptr<Decision[]> decisions(adaptive ? new Decision[npix] : nullptr);
     std::vector<Acc> kept(adaptive && !centre_first ? npix : 0);
     std::atomic<long long> refined{0}, refined_to_max{0};
     struct TilePool {
@@ -314,7 +322,9 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
         std::vector<float> spectra;  // N per sample
     };
     std::vector<TilePool> tile_pool(pooled ? size_t(ntiles) : 0);
-    std::vector<std::uint32_t> first_of(pooled ? npix : 0), count_of(pooled ? npix : 0, 0);
+    // Per own pixel: its refined samples in its tile's pool (pass 1 sets the count to 0).
+    const std::unique_ptr<std::uint32_t[]> first_of(pooled ? new std::uint32_t[npix] : nullptr),
+        count_of(pooled ? new std::uint32_t[npix] : nullptr);
     const auto pass1 = [&](const tbb::blocked_range<long>& range) {
         Scratch& s = scratch.local();
         if (!s.stack) s.stack = stack->clone();
@@ -325,6 +335,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                 float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;
                 sample_pixel(s, p, 0, n0, acc, spec, true, s.counters, centre_first, adaptive);
                 if (adaptive) decisions[p] = decision_of(acc);
+                if (pooled) count_of[p] = 0;
                 if (adaptive && !centre_first)
                     kept[p] = acc;
                 else
