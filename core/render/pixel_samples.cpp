@@ -89,6 +89,10 @@ FilterSampler::FilterSampler(const PixelFilter& f) : m_filter(f) {
     const double total = m_cdf.back();
     PLATEAU_CHECK(total > 0);
     for (double& c : m_cdf) c /= total;
+    m_inv_bin = 1 / h;
+    m_pdf.resize(kBins);
+    for (int i = 0; i < kBins; ++i)
+        m_pdf[size_t(i)] = (m_cdf[size_t(i) + 1] - m_cdf[size_t(i)]) / h * m_sign[size_t(i)];
     // Guide table (Chen & Asau 1974): for each of kGuide equal steps of u, the last bin whose CDF
     // start lies at or below it, so that offset() walks a few bins instead of bisecting.
     m_guide.resize(kGuide);
@@ -108,14 +112,6 @@ double FilterSampler::offset(double u, double& sign) const {
     sign = m_sign[size_t(i)];
     const double h = 2 * m_filter.radius / kBins;
     return -m_filter.radius + (i + t) * h;
-}
-
-double FilterSampler::signed_pdf(double x) const {
-    const double h = 2 * m_filter.radius / kBins;
-    const double b = (x + m_filter.radius) / h;
-    if (!(b >= 0 && b < kBins)) return 0;
-    const auto i = size_t(b);
-    return (m_cdf[i + 1] - m_cdf[i]) / h * m_sign[i];
 }
 
 namespace {

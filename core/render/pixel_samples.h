@@ -53,12 +53,17 @@ public:
     const PixelFilter& filter() const { return m_filter; }
     /// The density offset() draws x from (|f| binned, normalised to 1), times the sign of f
     /// there; 0 outside [−r, r].
-    double signed_pdf(double x) const;
+    double signed_pdf(double x) const {
+        const double b = (x + m_filter.radius) * m_inv_bin;
+        return b >= 0 && b < double(m_pdf.size()) ? m_pdf[size_t(b)] : 0.0;
+    }
 
 private:
     PixelFilter m_filter;
     std::vector<double> m_cdf, m_sign;  // bins over [−r, r]
     std::vector<int> m_guide;           // u step → first candidate bin
+    std::vector<double> m_pdf;          // signed_pdf per bin
+    double m_inv_bin = 0;               // bins per pixel
 };
 
 /// The i-th point of pixel `pixel_seed`'s Owen-scrambled Sobol sequence in [0, 1)².

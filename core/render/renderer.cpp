@@ -516,6 +516,10 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             for (size_t wi = 0; wi < window.size(); ++wi)
                 for (std::uint32_t i = 0; i < window[wi].count; ++i) {
                     const PooledSample& k = window[wi].samples[i];
+                    // Only samples within r of a centre of this tile count here.
+                    if (!(k.x > tx + 0.5 - r && k.x < tx + kRenderTile - 0.5 + r && k.y > ty + 0.5 - r &&
+                          k.y < ty + kRenderTile - 0.5 + r))
+                        continue;
                     const int bx = int(std::ceil(k.x - 0.5 - r)), by = int(std::ceil(k.y - 0.5 - r));
                     for (int j = 0; j < span; ++j) {
                         fx[j] = filter.signed_pdf(k.x - (bx + j + 0.5));
