@@ -209,10 +209,10 @@ double render_memory_bytes(int width, int height, const RenderSettings& rs, size
     const bool adaptive = rs.adaptive_spp > rs.samples_per_pixel;
     double aa = adaptive ? 16.0 + (rs.samples_per_pixel > 1 ? 40.0 : 0.0) : 0.0;
     // Pooling: each pixel's first sample and count (8 bytes), and the refined pixels' samples
-    // (24 bytes and the spectrum each), counted for a fifth of the pixels refined (the presets
+    // (20 bytes and the spectrum each), counted for a fifth of the pixels refined (the presets
     // refine 4–8 %).
     if (adaptive && rs.samples_per_pixel == 1 && rs.adaptive_pool)
-        aa += 8.0 + 0.2 * rs.adaptive_spp * (24.0 + (rs.spectral ? 4.0 * double(spectral_nodes) : 0.0));
+        aa += 8.0 + 0.2 * rs.adaptive_spp * (20.0 + (rs.spectral ? 4.0 * double(spectral_nodes) : 0.0));
     // Result + EXR image (+ the gather buffer), then RGB for the EXR, RGB and bytes for the PNG.
     return pixels * (sizeof(float) * (channels * (gathered ? 3.0 : 2.0) + 3.0 + 3.0 + 1.0) + aa);
 }

@@ -62,12 +62,11 @@ struct Scratch {
     std::vector<float> halo_spectra, halo_sum;
 };
 
-/// A refined pixel's sample kept for pooled reconstruction: its image-plane position, its
-/// radiance and its weight in the pixel's own estimate.
+/// A refined pixel's sample kept for pooled reconstruction: its image-plane position and its
+/// radiance.
 struct PooledSample {
     float x, y;
     float xyz[3];
-    float w;
 };
 
 /// How a render composes films: the scheme's accumulator lit by the environment's emitters,
@@ -275,7 +274,6 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                 PooledSample& k = s.record[smp];
                 k.x = float(x + jx), k.y = float(y + jy);
                 for (int c = 0; c < 3; ++c) k.xyz[c] = float(out[c]);
-                k.w = float(w);
                 if (s.record_spectra) std::copy(s.spec.begin(), s.spec.end(), s.record_spectra + size_t(smp) * N);
             }
             acc.w += 1;
