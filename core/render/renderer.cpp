@@ -146,13 +146,17 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     for (Aov a : aovs)
         for (const auto& name : aov_channel_names(a)) res.aovs.emplace_back(name, std::vector<float>{});
     if (rs.spectral) res.spectral_lambda_nm.assign(spectral_nodes.begin(), spectral_nodes.end());
-    tbb::parallel_for(size_t(0), res.aovs.size() + 2, [&](size_t k) {
-        if (k == 0)
-            res.xyz.assign(npix * 3, 0.0f);
-        else if (k == 1)
-            res.spectral.assign(rs.spectral ? npix * N : 0, 0.0f);
-        else
-            res.aovs[k - 2].second.assign(npix, 0.0f);
+    // Every parallel step runs in this arena: render.threads threads (0 = all cores).
+    tbb::task_arena arena(rs.threads > 0 ? rs.threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+        tbb::parallel_for(size_t(0), res.aovs.size() + 2, [&](size_t k) {
+            if (k == 0)
+                res.xyz.assign(npix * 3, 0.0f);
+            else if (k == 1)
+                res.spectral.assign(rs.spectral ? npix * N : 0, 0.0f);
+            else
+                res.aovs[k - 2].second.assign(npix, 0.0f);
+        });
     });
 
     const TileGrid grid(res.width, res.height);
@@ -571,7 +575,6 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             progress.advance();
         }
     };
-    tbb::task_arena arena(rs.threads > 0 ? rs.threads : tbb::task_arena::automatic);
     arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass1); });
     if (adaptive) arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass2); });
     if (pooled) arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass3); });
