@@ -48,6 +48,19 @@ struct Counters {
     long long hits = 0, early = 0, rays = 0;
 };
 
+/// A refined pixel's sample kept for pooled reconstruction: its image-plane position and its
+/// radiance.
+struct PooledSample {
+    float x, y;
+    float xyz[3];
+};
+
+/// Refined pixels' samples, one pixel's after another, and their spectra (N per sample).
+struct SamplePool {
+    std::vector<PooledSample> samples;
+    std::vector<float> spectra;
+};
+
 struct Scratch {
     std::unique_ptr<spectral::FilmStack> stack;  // this thread's accumulator
     std::vector<SurfaceHit> hits;
@@ -55,18 +68,12 @@ struct Scratch {
     double first_thickness_nm = 0;  // of hits.front(), for the thickness AOV
     Counters counters, uncounted;   // this thread's rays and hits; `uncounted` for other ranks' pixels
     // Pooling: where sample_pixel keeps each sample (indexed by sample number), and its spectrum.
-    struct PooledSample* record = nullptr;
+    PooledSample* record = nullptr;
     float* record_spectra = nullptr;
-    // Pass 3: the refined pixels of another rank near this tile, re-traced.
-    std::vector<struct PooledSample> halo;
-    std::vector<float> halo_spectra, halo_sum;
-};
-
-/// A refined pixel's sample kept for pooled reconstruction: its image-plane position and its
-/// radiance.
-struct PooledSample {
-    float x, y;
-    float xyz[3];
+    // Pass 3: the refined pixels of another rank near this tile, re-traced, and a spectral sum
+    // for them.
+    SamplePool halo;
+    std::vector<float> halo_sum;
 };
 
 /// How a render composes films: the scheme's accumulator lit by the environment's emitters,
@@ -319,11 +326,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     const std::unique_ptr<Decision[]> decisions(adaptive ? new Decision[npix] : nullptr);
     std::vector<Acc> kept(adaptive && !centre_first ? npix : 0);
     std::atomic<long long> refined{0}, refined_to_max{0};
-    struct TilePool {
-        std::vector<PooledSample> samples;
-        std::vector<float> spectra;  // N per sample
-    };
-    std::vector<TilePool> tile_pool(pooled ? size_t(ntiles) : 0);
+    std::vector<SamplePool> tile_pool(pooled ? size_t(ntiles) : 0);
     // Per own pixel: its refined samples in its tile's pool (pass 1 sets the count to 0).
     const std::unique_ptr<std::uint32_t[]> first_of(pooled ? new std::uint32_t[npix] : nullptr),
         count_of(pooled ? new std::uint32_t[npix] : nullptr);
@@ -402,6 +405,22 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
         sample_pixel(s, p, have, rs.adaptive_spp - have, acc, spec, false, tally);
         return true;
     };
+    // refine_pixel (centre-first), keeping the samples at the end of `pool`; true when it went on
+    // to adaptive_spp.
+    const auto refine_into_pool = [&](Scratch& s, SamplePool& pool, size_t p, Acc& acc, float* spec, Counters& tally) {
+        const size_t first = pool.samples.size();
+        pool.samples.resize(first + size_t(rs.adaptive_spp));
+        s.record = pool.samples.data() + first;
+        if (rs.spectral) {
+            pool.spectra.resize(pool.samples.size() * N);
+            s.record_spectra = pool.spectra.data() + first * N;
+        }
+        const bool to_max = refine_pixel(s, p, acc, spec, tally);
+        s.record = nullptr, s.record_spectra = nullptr;
+        pool.samples.resize(first + size_t(acc.w));
+        if (rs.spectral) pool.spectra.resize(pool.samples.size() * N);
+        return to_max;
+    };
     const auto pass2 = [&](const tbb::blocked_range<long>& range) {
         Scratch& s = scratch.local();
         if (!s.stack) s.stack = stack->clone();
@@ -414,26 +433,17 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                     return;
                 }
                 Acc acc = centre_first ? Acc{} : kept[p];
+                bool to_max;
                 if (pooled) {
-                    TilePool& tp = tile_pool[size_t(tile)];
-                    const size_t first = tp.samples.size();
-                    first_of[p] = std::uint32_t(first);
-                    tp.samples.resize(first + size_t(rs.adaptive_spp));
-                    s.record = tp.samples.data() + first;
-                    if (rs.spectral) {
-                        tp.spectra.resize((first + size_t(rs.adaptive_spp)) * N);
-                        s.record_spectra = tp.spectra.data() + first * N;
-                    }
-                }
-                if (refine_pixel(s, p, acc, spec, s.counters)) refined_to_max.fetch_add(1, std::memory_order_relaxed);
-                refined.fetch_add(1, std::memory_order_relaxed);
-                if (pooled) {
-                    TilePool& tp = tile_pool[size_t(tile)];
+                    SamplePool& pool = tile_pool[size_t(tile)];
+                    first_of[p] = std::uint32_t(pool.samples.size());
+                    to_max = refine_into_pool(s, pool, p, acc, spec, s.counters);
                     count_of[p] = std::uint32_t(acc.w);
-                    tp.samples.resize(first_of[p] + count_of[p]);
-                    if (rs.spectral) tp.spectra.resize(tp.samples.size() * N);
-                    s.record = nullptr, s.record_spectra = nullptr;
+                } else {
+                    to_max = refine_pixel(s, p, acc, spec, s.counters);
                 }
+                if (to_max) refined_to_max.fetch_add(1, std::memory_order_relaxed);
+                refined.fetch_add(1, std::memory_order_relaxed);
                 store(p, acc, spec);  // the pixel's own estimate (pass 3 replaces it when pooling)
             });
             progress.advance();
@@ -471,7 +481,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             window.assign(size_t(ww) * size_t(y1 - y0), Source{});
             // Another rank's refined pixels within reach: re-traced (their samples are the same
             // pure functions of the seed, the pixel and the sample number).
-            s.halo.clear(), s.halo_spectra.clear();
+            s.halo.samples.clear(), s.halo.spectra.clear();
             std::vector<std::pair<size_t, std::uint32_t>> halo_at;  // window index, first halo sample
             for (int y = y0; y < y1; ++y)
                 for (int x = x0; x < x1; ++x) {
@@ -479,30 +489,21 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                                  wi = size_t(y - y0) * size_t(ww) + size_t(x - x0);
                     if (rendered_here(q)) {
                         if (!count_of[q]) continue;
-                        const TilePool& tp = tile_pool[size_t(grid.tile_of(q))];
+                        const SamplePool& tp = tile_pool[size_t(grid.tile_of(q))];
                         window[wi] = {tp.samples.data() + first_of[q],
                                       rs.spectral ? tp.spectra.data() + size_t(first_of[q]) * N : nullptr, count_of[q]};
                     } else if (needs_refinement(s, q)) {
-                        const size_t first = s.halo.size();
-                        s.halo.resize(first + size_t(rs.adaptive_spp));
-                        s.record = s.halo.data() + first;
-                        if (rs.spectral) {
-                            s.halo_spectra.resize((first + size_t(rs.adaptive_spp)) * N);
-                            s.record_spectra = s.halo_spectra.data() + first * N;
-                            s.halo_sum.assign(N, 0.0f);
-                        }
+                        const size_t first = s.halo.samples.size();
+                        if (rs.spectral) s.halo_sum.assign(N, 0.0f);
                         Acc acc;
-                        refine_pixel(s, q, acc, rs.spectral ? s.halo_sum.data() : nullptr, s.uncounted);
-                        s.record = nullptr, s.record_spectra = nullptr;
-                        s.halo.resize(first + size_t(acc.w));
-                        if (rs.spectral) s.halo_spectra.resize(s.halo.size() * N);
+                        refine_into_pool(s, s.halo, q, acc, rs.spectral ? s.halo_sum.data() : nullptr, s.uncounted);
                         halo_at.emplace_back(wi, std::uint32_t(first));
                         window[wi].count = std::uint32_t(acc.w);
                     }
                 }
             for (const auto& [wi, first] : halo_at) {  // pointers once the halo has stopped growing
-                window[wi].samples = s.halo.data() + first;
-                if (rs.spectral) window[wi].spectra = s.halo_spectra.data() + size_t(first) * N;
+                window[wi].samples = s.halo.samples.data() + first;
+                if (rs.spectral) window[wi].spectra = s.halo.spectra.data() + size_t(first) * N;
             }
             // Scatter each window sample into the refined pixels of this tile whose filters hold
             // it: its 1D densities towards the (at most ⌈2r⌉) pixel centres per axis around it give
