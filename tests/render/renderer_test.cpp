@@ -250,6 +250,30 @@ TEST(AntiAliasing, UnrefinedPixelsAreTheirCentresAndStepsRefineNoMore) {
     EXPECT_LT(st.timings.rays, a.timings.rays);
 }
 
+// One film seen obliquely against the half sky, its thickness a fast sine pattern: colour
+// varies within pixels over most of the image.
+struct SineFilm {
+    SineFilm(int width, int height) {
+        cam.position = V3d(0.2, -2, 0.5);
+        cam.look_at = V3d(0, 0, 0);
+        cam.up = V3d(0, 0, 1);
+        cam.fov_deg = 60;
+        cam.width = width, cam.height = height;
+    }
+    SineFilm(const SineFilm&) = delete;  // the tracer and the scene point at members
+    static Planes one_plane() {
+        Planes p;
+        p.z = {0};
+        return p;
+    }
+    Planes planes = one_plane();  // before the tracer, which builds from it
+    RayTracer tracer{&planes, nullptr};
+    HalfSky sky;
+    FilmScene scene{&tracer, &sky,
+                    [](int, const V3d& p) { return 300 + 250 * std::sin(40 * p.x) * std::cos(30 * p.y); }};
+    CameraSettings cam;
+};
+
 // The sub-pixel samples converge: against a 256-sample reference with the same filter, the
 // default (the centre, refined to 8 pooled filter samples where neighbours differ) is much closer than
 // the pixel centres. A box filter
@@ -257,18 +281,9 @@ TEST(AntiAliasing, UnrefinedPixelsAreTheirCentresAndStepsRefineNoMore) {
 // Owen-scrambled Sobol points integrate at O(N^-3/4) or better for a piecewise smooth image
 // with edges (Owen, "Scrambled net variance for integrals of smooth functions", Ann. Stat. 1997).
 TEST(AntiAliasing, DefaultSamplesConvergeTowardsTheManySampleReference) {
-    Planes planes;
-    planes.z = {0};
-    RayTracer tracer(&planes, nullptr);
-    HalfSky sky;
-    FilmScene scene{&tracer, &sky,
-                    [](int, const V3d& p) { return 300 + 250 * std::sin(40 * p.x) * std::cos(30 * p.y); }};
-    CameraSettings cam;
-    cam.position = V3d(0.2, -2, 0.5);
-    cam.look_at = V3d(0, 0, 0);
-    cam.up = V3d(0, 0, 1);
-    cam.fov_deg = 60;
-    cam.width = 48, cam.height = 32;
+    SineFilm f(48, 32);
+    const FilmScene& scene = f.scene;
+    const CameraSettings& cam = f.cam;
     auto s = spectral::make_scheme("uniform8", {});
     RenderSettings ref, centre, dflt;
     ref.samples_per_pixel = 256, ref.adaptive_spp = 0;
@@ -291,18 +306,9 @@ TEST(AntiAliasing, DefaultSamplesConvergeTowardsTheManySampleReference) {
 // filter). Against a 256-sample reference with the same filter, 8 pooled samples per refined pixel
 // come closer than 8 of its own, and unrefined pixels stay their centres either way.
 TEST(AntiAliasing, PooledSamplesAreCloserToTheReferenceThanOwnSamples) {
-    Planes planes;
-    planes.z = {0};
-    RayTracer tracer(&planes, nullptr);
-    HalfSky sky;
-    FilmScene scene{&tracer, &sky,
-                    [](int, const V3d& p) { return 300 + 250 * std::sin(40 * p.x) * std::cos(30 * p.y); }};
-    CameraSettings cam;
-    cam.position = V3d(0.2, -2, 0.5);
-    cam.look_at = V3d(0, 0, 0);
-    cam.up = V3d(0, 0, 1);
-    cam.fov_deg = 60;
-    cam.width = 64, cam.height = 40;
+    SineFilm f(64, 40);
+    const FilmScene& scene = f.scene;
+    const CameraSettings& cam = f.cam;
     auto s = spectral::make_scheme("uniform8", {});
     RenderSettings ref, pooled, own;
     ref.samples_per_pixel = 256, ref.adaptive_spp = 0;
