@@ -56,11 +56,16 @@ void Cluster::finish_regions(const std::vector<Box3>& film_bounds, bool layers_b
 // ---- FilmSurface -------------------------------------------------------------------------------
 
 int FilmSurface::intersect(const Ray& ray, double tmin, double tmax, double t[2]) const {
-    const double dlen = ray.direction.length();
-    if (!(dlen > 0)) return 0;
-    // One division: the ray's candidate films each call this, and divisions are the slow part.
-    const double inv_dlen = 1 / dlen;
-    const Vec3 d = ray.direction * inv_dlen;
+    return intersect(PreparedRay(ray), tmin, tmax, t);
+}
+
+int FilmSurface::intersect(const PreparedRay& pr, double tmin, double tmax, double t[2]) const {
+    if (!(pr.length > 0)) return 0;
+    // The ray's unit direction and 1/|d| come prepared: a ray's candidate films each call this,
+    // and square roots and divisions are the slow part.
+    const Ray& ray = pr.ray;
+    const double inv_dlen = pr.inv_length;
+    const Vec3& d = pr.unit;
     int n = 0;
     if (kind == Kind::Plane) {
         const double denom = normal.dot(d);
@@ -124,8 +129,14 @@ std::optional<Hit> AnalyticCluster::intersect_film(int film, const Ray& ray, dou
 
 int AnalyticCluster::intersect_film_all(int film, const Ray& ray, double tmin, double tmax,
                                         std::array<Hit, 2>& out) const {
+    return intersect_film_all(film, PreparedRay(ray), tmin, tmax, out);
+}
+
+int AnalyticCluster::intersect_film_all(int film, const PreparedRay& prepared, double tmin, double tmax,
+                                        std::array<Hit, 2>& out) const {
+    const Ray& ray = prepared.ray;
     double t[2];
-    const int n = m_world_surface[film].intersect(ray, tmin, tmax, t);
+    const int n = m_world_surface[film].intersect(prepared, tmin, tmax, t);
     int k = 0;
     for (int i = 0; i < n; ++i) {
         const Vec3 p = ray.origin + t[i] * ray.direction;

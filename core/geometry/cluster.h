@@ -102,6 +102,8 @@ struct FilmSurface {
     /// Intersections of the ray with the whole surface with t in [tmin, tmax], ascending.
     /// Returns their number (0, 1 or 2).
     int intersect(const Ray& ray, double tmin, double tmax, double t[2]) const;
+    /// The same, bit for bit, with the ray's unit direction given.
+    int intersect(const PreparedRay& ray, double tmin, double tmax, double t[2]) const;
 };
 
 /// q(p) = a|p|² + b·p + c: a sphere (a ≠ 0) or a plane (a = 0) as a half-space predicate.
@@ -135,6 +137,8 @@ public:
     std::optional<Hit> intersect_film(int film, const Ray& ray, double tmin, double tmax) const;
     /// All (at most two) intersections with the film, ascending t; returns their number.
     int intersect_film_all(int film, const Ray& ray, double tmin, double tmax, std::array<Hit, 2>& out) const;
+    /// The same, bit for bit, for a ray prepared once for all the films it is tested against.
+    int intersect_film_all(int film, const PreparedRay& ray, double tmin, double tmax, std::array<Hit, 2>& out) const;
 
 protected:
     /// A film in local coordinates: its surface, the predicates that cut it out (inside where

@@ -33,6 +33,21 @@ struct Ray {
     Vec3 direction{0, 0, 1};
 };
 
+/// A ray with its unit direction and 1/|direction| worked out once, for a ray tested against
+/// many films (a square root and a division fewer per film). A zero or non-finite direction
+/// gives inv_length 0 or not finite, and no film is hit.
+struct PreparedRay {
+    Ray ray;
+    Vec3 unit{0, 0, 1};
+    double length = 1, inv_length = 1;
+    explicit PreparedRay(const Ray& r) : ray(r), length(r.direction.length()), inv_length(1 / length) {
+        unit = r.direction * inv_length;
+    }
+    /// From values worked out as the constructor above does.
+    PreparedRay(const Ray& r, const Vec3& unit_direction, double len, double inv_len)
+        : ray(r), unit(unit_direction), length(len), inv_length(inv_len) {}
+};
+
 /// A ray–film intersection.
 struct Hit {
     double t = 0;                    ///< ray parameter

@@ -16,8 +16,12 @@ public:
     size_t count() const override { return m_c.films().size(); }
     Imath::Box3d bounds(size_t film) const override { return m_c.film_bounds(int(film)); }
     int intersect(size_t film, const V3d& o, const V3d& d, double tmin, double tmax, SurfaceHit out[2]) const override {
+        return intersect(film, UnitRay(o, d), tmin, tmax, out);
+    }
+    int intersect(size_t film, const UnitRay& r, double tmin, double tmax, SurfaceHit out[2]) const override {
         std::array<geometry::Hit, 2> h;
-        const int n = m_c.intersect_film_all(int(film), geometry::Ray{o, d}, tmin, tmax, h);
+        const geometry::PreparedRay ray(geometry::Ray{r.o, r.d}, r.unit, r.length, r.inv_length);
+        const int n = m_c.intersect_film_all(int(film), ray, tmin, tmax, h);
         for (int i = 0; i < n; ++i) {
             out[i].t = h[size_t(i)].t;
             out[i].position = h[size_t(i)].position;

@@ -26,7 +26,8 @@ struct HitContext {
     bool found;
     const AnalyticFilms* analytic;
     const FilmMesh* mesh;
-    V3d o, d;  // the ray in double precision
+    V3d o, d;            // the ray in double precision
+    const UnitRay* ray;  // the same, with its unit direction (for the analytic films)
     double tmin, tmax;
 };
 
@@ -68,7 +69,7 @@ void analytic_intersect(const RTCIntersectFunctionNArguments* args) {
     if (!args->valid[0]) return;
     auto* ctx = reinterpret_cast<HitContext*>(args->context);
     SurfaceHit h[2];
-    const int n = ctx->analytic->intersect(args->primID, ctx->o, ctx->d, ctx->tmin, ctx->tmax, h);
+    const int n = ctx->analytic->intersect(args->primID, *ctx->ray, ctx->tmin, ctx->tmax, h);
     for (int i = 0; i < n; ++i) h[i].geometric_normal = h[i].normal;  // exact surfaces: one normal
     if (ctx->hits) {
         for (int i = 0; i < n; ++i) ctx->hits->push_back(h[i]);
@@ -190,6 +191,8 @@ bool trace(const EmbreeScene& s, HitContext& ctx, const V3d& o, const V3d& d, do
     ctx.mesh = s.mesh;
     ctx.o = o;
     ctx.d = d;
+    const UnitRay prepared(o, d);
+    ctx.ray = &prepared;
     ctx.tmin = tmin;
     ctx.tmax = tmax;
     RTCRayHit rh;

@@ -193,3 +193,20 @@ TEST(Intersect, SingleBubbleIsHitTwice) {
     EXPECT_EQ(c->intersect_film_all(0, {{0, 0, -3}, {0, 0, 2}}, 0, 1.5, two), 1);
     EXPECT_EQ(c->intersect_film_all(0, {{0, 0, -3}, {0, 0, -2}}, 0, 10, two), 0);
 }
+
+// A ray prepared once (unit direction and 1/|d| worked out beforehand, as a traversal does for
+// all its candidate films) meets a film exactly where the plain ray does; a zero direction meets
+// nothing rather than dividing by zero.
+TEST(Intersect, PreparedRayHitsWhereThePlainRayHits) {
+    const auto c = BubbleCluster::single();
+    const Ray ray{{0.1, -0.2, -3}, {0.05, 0.02, 1.7}};
+    std::array<Hit, 2> plain, prepared;
+    const int n = c->intersect_film_all(0, ray, 0, 10, plain);
+    ASSERT_EQ(n, 2);
+    ASSERT_EQ(c->intersect_film_all(0, PreparedRay(ray), 0, 10, prepared), n);
+    for (int i = 0; i < n; ++i) {
+        EXPECT_EQ(plain[size_t(i)].t, prepared[size_t(i)].t);
+        EXPECT_EQ(plain[size_t(i)].position, prepared[size_t(i)].position);
+    }
+    EXPECT_EQ(c->intersect_film_all(0, PreparedRay(Ray{{0, 0, -3}, {0, 0, 0}}), 0, 10, prepared), 0);
+}
