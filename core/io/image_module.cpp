@@ -22,6 +22,7 @@
 #include <csetjmp>
 #include <cstdio>
 #include <ctime>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -103,18 +104,20 @@ void exr_write(const std::string& path, int width, int height, const std::vector
         }
         const size_t npix = size_t(width) * size_t(height);
         Imf::FrameBuffer fb;
-        // OpenEXR writes a slice only in its channel's type: half channels get a plane of halves.
-        std::vector<std::vector<Imath::half>> halves;
+        // OpenEXR writes a slice only in its channel's type: half channels get a plane of halves,
+        // allocated uninitialised so that its pages are first touched (faulted in and cleared by
+        // the kernel) by the parallel conversion, not zeroed on one thread beforehand.
+        std::vector<std::unique_ptr<Imath::half[]>> halves;
         halves.reserve(channels.size());
         for (const auto& ch : channels) {
             const bool half = is_half(ch.name);
             header.channels().insert(ch.name, Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
             if (half) {
-                auto& plane = halves.emplace_back(npix);
+                Imath::half* plane = halves.emplace_back(new Imath::half[npix]).get();
                 tbb::parallel_for(tbb::blocked_range<size_t>(0, npix, 65536), [&](const tbb::blocked_range<size_t>& r) {
                     for (size_t i = r.begin(); i < r.end(); ++i) plane[i] = Imath::half(ch.data[i * ch.stride]);
                 });
-                fb.insert(ch.name, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(plane.data()), sizeof(Imath::half),
+                fb.insert(ch.name, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(plane), sizeof(Imath::half),
                                               sizeof(Imath::half) * size_t(width)));
             } else {
                 const size_t xs = ch.stride * sizeof(float);

@@ -25,7 +25,13 @@ std::string spectral_channel_name(double lambda_nm) {
 
 std::vector<float> render_rgb(const RenderResult& r, const std::string& colorspace) {
     std::vector<float> rgb = r.xyz;
-    io::ocio_convert(rgb, io::kXYZ_D65, colorspace);
+    // In blocks on all cores (a 1080p frame is 2 million pixels).
+    constexpr size_t kBlock = 3 * 16384;
+    tbb::parallel_for(size_t(0), (rgb.size() + kBlock - 1) / kBlock, [&](size_t b) {
+        const size_t first = b * kBlock;
+        io::ocio_convert(std::span<float>(rgb).subspan(first, std::min(kBlock, rgb.size() - first)), io::kXYZ_D65,
+                         colorspace);
+    });
     return rgb;
 }
 
