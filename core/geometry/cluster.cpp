@@ -134,14 +134,19 @@ int AnalyticCluster::intersect_film_all(int film, const Ray& ray, double tmin, d
 
 int AnalyticCluster::intersect_film_all(int film, const PreparedRay& prepared, double tmin, double tmax,
                                         std::array<Hit, 2>& out) const {
-    const Ray& ray = prepared.ray;
     double t[2];
-    const int n = m_world_surface[film].intersect(prepared, tmin, tmax, t);
+    const int n = film_hits(film, prepared, tmin, tmax, t);
+    for (int i = 0; i < n; ++i) out[size_t(i)] = make_hit(film, prepared.ray, t[i]);
+    return n;
+}
+
+int AnalyticCluster::film_hits(int film, const PreparedRay& prepared, double tmin, double tmax, double t[2]) const {
+    const Ray& ray = prepared.ray;
+    double ts[2];
+    const int n = m_world_surface[film].intersect(prepared, tmin, tmax, ts);
     int k = 0;
-    for (int i = 0; i < n; ++i) {
-        const Vec3 p = ray.origin + t[i] * ray.direction;
-        if (film_contains(film, p)) out[k++] = make_hit(film, ray, t[i]);
-    }
+    for (int i = 0; i < n; ++i)
+        if (film_contains(film, ray.origin + ts[i] * ray.direction)) t[k++] = ts[i];
     return k;
 }
 

@@ -139,6 +139,9 @@ public:
     int intersect_film_all(int film, const Ray& ray, double tmin, double tmax, std::array<Hit, 2>& out) const;
     /// The same, bit for bit, for a ray prepared once for all the films it is tested against.
     int intersect_film_all(int film, const PreparedRay& ray, double tmin, double tmax, std::array<Hit, 2>& out) const;
+    /// The ray parameters of those hits only, ascending (a hit is at ray.origin + t·ray.direction,
+    /// with the unit normal film_surface(film).normal_at(that point).normalized()).
+    int film_hits(int film, const PreparedRay& ray, double tmin, double tmax, double t[2]) const;
 
 protected:
     /// A film in local coordinates: its surface, the predicates that cut it out (inside where

@@ -19,14 +19,16 @@ public:
         return intersect(film, UnitRay(o, d), tmin, tmax, out);
     }
     int intersect(size_t film, const UnitRay& r, double tmin, double tmax, SurfaceHit out[2]) const override {
-        std::array<geometry::Hit, 2> h;
+        // Straight into the tracer's hits (what intersect_film_all's Hit would hold, computed alike).
         const geometry::PreparedRay ray(geometry::Ray{r.o, r.d}, r.unit, r.length, r.inv_length);
-        const int n = m_c.intersect_film_all(int(film), ray, tmin, tmax, h);
+        double t[2];
+        const int n = m_c.film_hits(int(film), ray, tmin, tmax, t);
+        const geometry::FilmSurface& surface = m_c.film_surface(int(film));
         for (int i = 0; i < n; ++i) {
-            out[i].t = h[size_t(i)].t;
-            out[i].position = h[size_t(i)].position;
-            out[i].normal = h[size_t(i)].normal;
-            out[i].film = h[size_t(i)].film_id;
+            out[i].t = t[i];
+            out[i].position = r.o + t[i] * r.d;
+            out[i].normal = surface.normal_at(out[i].position).normalized();
+            out[i].film = int(film);
         }
         return n;
     }

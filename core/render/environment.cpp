@@ -46,6 +46,7 @@ public:
 
     explicit Room(RoomSettings s) : m_s(std::move(s)) {
         if (m_s.windows.empty()) m_s.windows = RoomSettings::defaults().windows;
+        for (const auto& w : m_s.windows) m_window_wall.push_back(wall_index(w.wall));
         const auto win = colour::Illuminant::parse(m_s.window_spectrum, "environment.window_spectrum");
         const auto lamp = colour::Illuminant::parse(m_s.light_spectrum, "environment.light_spectrum");
         // The light falling on walls, floor and ceiling: window and lamp light (each normalised
@@ -101,12 +102,13 @@ public:
             return s;
         }
         // Wall: horizontal coordinate u along the wall, vertical v relative to the room centre.
-        const char* wall = axis == 0 ? (positive ? "right" : "left") : (positive ? "front" : "back");
+        const int wall = wall_index(axis, positive);
         const double u = axis == 0 ? p.z - m_s.center.z : p.x - m_s.center.x;
         const double v = p.y - m_s.center.y;
         s.emitter[0] = kWall;
-        for (const auto& w : m_s.windows) {
-            if (w.wall != wall) continue;
+        for (size_t i = 0; i < m_s.windows.size(); ++i) {
+            if (m_window_wall[i] != wall) continue;
+            const auto& w = m_s.windows[i];
             const double du = u - (w.u - 0.5 * w.width), dv = v - (w.v - 0.5 * w.height);
             if (du < 0 || dv < 0 || du > w.width || dv > w.height) continue;
             // Bars: the frame and the mullions between panes, 0.07 room units wide.
@@ -131,6 +133,13 @@ public:
     }
 
 private:
+    /// The wall a ray leaving along `axis` (0 = x, 2 = z) towards + or − meets: 0 right (+x),
+    /// 1 left (−x), 2 front (+z), 3 back (−z) — as windows name them, compared per lookup as ints.
+    static int wall_index(int axis, bool positive) { return (axis == 0 ? 0 : 2) + (positive ? 0 : 1); }
+    static int wall_index(const std::string& name) {
+        return name == "right" ? 0 : name == "left" ? 1 : name == "front" ? 2 : name == "back" ? 3 : -1;
+    }
+
     /// The floor's brightness at p relative to its mean: boards 0.3 wide running front to back,
     /// 2.4 long with staggered joints, each a shade of its own (0.85–1.15, from a hash of the
     /// board) — so that the floor, in view and in the films, reads as a floor and shows the
@@ -156,6 +165,7 @@ private:
     }
 
     RoomSettings m_s;
+    std::vector<int> m_window_wall;  ///< wall_index of each window's wall
     double m_daylight_share = 0.5;
 };
 
