@@ -194,6 +194,7 @@ Box3 AnalyticCluster::sphere_extremes_on_film(int film) const {
 
 void AnalyticCluster::finish_analytic(bool layers_by_adjacency) {
     const size_t n = m_local.size();
+    m_inv_scale = 1 / m_placement.scale;
     m_world_surface.resize(n);
     std::vector<Box3> exact(n);
     for (size_t f = 0; f < n; ++f) {

@@ -131,7 +131,8 @@ public:
     /// True if the world point p, assumed to lie on the film's surface, is on the film (for
     /// polytopes: its inverse projection is nearer the film's two cell centres than any other).
     bool film_contains(int film, const Vec3& p_world) const {
-        return local_contains(film, m_placement.to_local(p_world));
+        // m_placement.to_local(p_world), with 1/scale worked out once.
+        return local_contains(film, (p_world - m_placement.translation) * m_inv_scale);
     }
     /// The nearest intersection of the ray with the film, t in [tmin, tmax].
     std::optional<Hit> intersect_film(int film, const Ray& ray, double tmin, double tmax) const;
@@ -169,6 +170,7 @@ private:
     Hit make_hit(int film, const Ray& ray, double t) const;
     std::vector<FilmSurface> m_world_surface;
     std::vector<Box3> m_world_bounds;
+    double m_inv_scale = 1;  ///< 1 / m_placement.scale, as finish_analytic() found it
 };
 
 /// Options of MeshCluster::build.

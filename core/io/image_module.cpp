@@ -102,33 +102,50 @@ void exr_write(const std::string& path, int width, int height, const std::vector
                 },
                 a.value);
         }
-        const size_t npix = size_t(width) * size_t(height);
-        Imf::FrameBuffer fb;
-        // OpenEXR writes a slice only in its channel's type: half channels get a plane of halves,
-        // allocated uninitialised so that its pages are first touched (faulted in and cleared by
-        // the kernel) by the parallel conversion, not zeroed on one thread beforehand.
-        std::vector<std::unique_ptr<Imath::half[]>> halves;
-        halves.reserve(channels.size());
-        for (const auto& ch : channels) {
-            const bool half = is_half(ch.name);
-            header.channels().insert(ch.name, Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
-            if (half) {
-                Imath::half* plane = halves.emplace_back(new Imath::half[npix]).get();
-                tbb::parallel_for(tbb::blocked_range<size_t>(0, npix, 65536), [&](const tbb::blocked_range<size_t>& r) {
-                    for (size_t i = r.begin(); i < r.end(); ++i) plane[i] = Imath::half(ch.data[i * ch.stride]);
-                });
-                fb.insert(ch.name, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(plane), sizeof(Imath::half),
-                                              sizeof(Imath::half) * size_t(width)));
-            } else {
-                const size_t xs = ch.stride * sizeof(float);
-                fb.insert(ch.name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(ch.data)), xs,
-                                              xs * size_t(width)));
-            }
+        // Float channels are read in place. OpenEXR writes a slice only in its channel's type, so
+        // half channels are converted band by band into one buffer reused for the whole image:
+        // a few MB that stay in cache, instead of a fresh plane of halves per channel (fresh
+        // pages cost a fault and a clear each, and the halves of a 1080p render are 33 MB).
+        std::vector<size_t> half_channels;
+        for (size_t c = 0; c < channels.size(); ++c) {
+            const bool half = is_half(channels[c].name);
+            header.channels().insert(channels[c].name, Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
+            if (half) half_channels.push_back(c);
         }
-        {
-            Imf::OutputFile file(tmp.path().c_str(), header, exr_threads(storage.threads));
+        // 128 rows: a whole number of every compression's line blocks up to 128 (dwab's 256-line
+        // blocks span two bands), several blocks per compressing thread.
+        constexpr int kBand = 128;
+        const size_t w = size_t(width), band_pixels = w * size_t(std::min(kBand, height));
+        const std::unique_ptr<Imath::half[]> band(
+            new Imath::half[std::max<size_t>(1, half_channels.size() * band_pixels)]);
+        Imf::OutputFile file(tmp.path().c_str(), header, exr_threads(storage.threads));
+        for (int y0 = 0; y0 < height; y0 += kBand) {
+            const int rows = std::min(kBand, height - y0);
+            Imf::FrameBuffer fb;
+            size_t h = 0;
+            for (size_t c = 0; c < channels.size(); ++c) {
+                const ImageChannel& ch = channels[c];
+                if (h < half_channels.size() && half_channels[h] == c) {
+                    Imath::half* out = band.get() + h * band_pixels;
+                    fb.insert(ch.name, Imf::Slice::Make(Imf::HALF, out, Imath::V2i(0, y0), width, rows,
+                                                        sizeof(Imath::half), sizeof(Imath::half) * w));
+                    ++h;
+                } else {
+                    const size_t xs = ch.stride * sizeof(float);
+                    fb.insert(ch.name,
+                              Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(ch.data)), xs, xs * w));
+                }
+            }
+            // This band's halves, on all cores: one task per channel and row.
+            tbb::parallel_for(size_t(0), half_channels.size() * size_t(rows), [&](size_t k) {
+                const ImageChannel& ch = channels[half_channels[k / size_t(rows)]];
+                const size_t row = k % size_t(rows);
+                Imath::half* out = band.get() + (k / size_t(rows)) * band_pixels + row * w;
+                const float* in = ch.data + (size_t(y0) + row) * w * ch.stride;
+                for (size_t x = 0; x < w; ++x) out[x] = Imath::half(in[x * ch.stride]);
+            });
             file.setFrameBuffer(fb);
-            file.writePixels(height);
+            file.writePixels(rows);
         }
     } catch (const Error&) {
         throw;
