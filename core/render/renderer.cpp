@@ -456,6 +456,11 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     // rendering", SIGGRAPH 1995), normalised by the weights' sum. With no refined neighbour this is
     // the pixel's own estimate.
     const int reach = int(std::ceil(2 * rs.filter.radius)) - 1;
+    // Pass 3 runs over the ranks' blocks of kOwnerBlockTiles² tiles (64×64 pixels), not single
+    // tiles: a window of reach pixels around 64×64 re-reads 13 % of its samples, around 16×16 56 %.
+    constexpr int kBlock = kOwnerBlockTiles * kRenderTile;
+    const long blocks_x = (grid.tiles_x + kOwnerBlockTiles - 1) / kOwnerBlockTiles,
+               blocks_y = (grid.tiles_y + kOwnerBlockTiles - 1) / kOwnerBlockTiles;
     const auto pass3 = [&](const tbb::blocked_range<long>& range) {
         Scratch& s = scratch.local();
         if (!s.stack) s.stack = stack->clone();
@@ -465,16 +470,27 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             std::uint32_t count = 0;
         };
         std::vector<Source> window;
-        std::vector<double> acc_xyz, acc_w, acc_spec;  // this tile's pooled sums
-        for (long tile = range.begin(); tile != range.end(); ++tile) {
-            if (grid.owner(tile, rs.tile_ranks) != rs.tile_rank) continue;
-            const int tx = int(tile % grid.tiles_x) * kRenderTile, ty = int(tile / grid.tiles_x) * kRenderTile;
-            const int x0 = std::max(0, tx - reach), x1 = std::min(res.width, tx + kRenderTile + reach);
-            const int y0 = std::max(0, ty - reach), y1 = std::min(res.height, ty + kRenderTile + reach);
+        std::vector<double> acc_xyz, acc_w, acc_spec;  // this block's pooled sums
+        for (long block = range.begin(); block != range.end(); ++block) {
+            // The block's pixels [tx, tx_end) × [ty, ty_end), its tiles, and its owner (every
+            // tile of a block has the same one).
+            const int block_x = int(block % blocks_x), block_y = int(block / blocks_x);
+            const int tx = block_x * kBlock, ty = block_y * kBlock;
+            const int tx_end = std::min(res.width, tx + kBlock), ty_end = std::min(res.height, ty + kBlock);
+            const long first_tile = long(block_y * kOwnerBlockTiles) * grid.tiles_x + long(block_x * kOwnerBlockTiles);
+            if (grid.owner(first_tile, rs.tile_ranks) != rs.tile_rank) continue;
+            const int block_tiles =
+                ((tx_end - tx + kRenderTile - 1) / kRenderTile) * ((ty_end - ty + kRenderTile - 1) / kRenderTile);
+            const auto for_each_block_pixel = [&](auto&& f) {
+                for (int y = ty; y < ty_end; ++y)
+                    for (int x = tx; x < tx_end; ++x) f(size_t(y) * size_t(res.width) + size_t(x));
+            };
+            const int x0 = std::max(0, tx - reach), x1 = std::min(res.width, tx_end + reach);
+            const int y0 = std::max(0, ty - reach), y1 = std::min(res.height, ty_end + reach);
             bool any = false;
-            grid.for_each_pixel(tile, [&](size_t p) { any = any || count_of[p] != 0; });
+            for_each_block_pixel([&](size_t p) { any = any || count_of[p] != 0; });
             if (!any) {
-                progress.advance();
+                for (int t = 0; t < block_tiles; ++t) progress.advance();
                 continue;
             }
             const int ww = x1 - x0;
@@ -505,23 +521,27 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                 window[wi].samples = s.halo.samples.data() + first;
                 if (rs.spectral) window[wi].spectra = s.halo.spectra.data() + size_t(first) * N;
             }
-            // Scatter each window sample into the refined pixels of this tile whose filters hold
+            // Scatter each window sample into the refined pixels of this block whose filters hold
             // it: its 1D densities towards the (at most ⌈2r⌉) pixel centres per axis around it give
             // both its density Σ_q n_q |pdf_q| over the window's refined pixels q (complete for a
-            // sample in the filter of a pixel of this tile: all its techniques lie in the window)
-            // and its weights f_p / density. Window order, so the sums are deterministic.
+            // sample in the filter of a pixel of this block: all its techniques lie in the window)
+            // and its weights f_p / density. Window order, so the sums are deterministic, and each
+            // pixel's the same for any block size (its sources come in the same row-major order).
             const double r = rs.filter.radius;
             const int span = int(std::ceil(2 * r)) + 1;
-            acc_xyz.assign(size_t(kRenderTile) * kRenderTile * 3, 0.0);
-            acc_w.assign(size_t(kRenderTile) * kRenderTile, 0.0);
-            if (rs.spectral) acc_spec.assign(size_t(kRenderTile) * kRenderTile * N, 0.0);
+            const size_t bw = size_t(tx_end - tx), bh = size_t(ty_end - ty);
+            acc_xyz.assign(bw * bh * 3, 0.0);
+            acc_w.assign(bw * bh, 0.0);
+            if (rs.spectral) acc_spec.assign(bw * bh * N, 0.0);
             double fx[12], fy[12];  // span ≤ 9 for the largest radius, 4
             for (size_t wi = 0; wi < window.size(); ++wi)
                 for (std::uint32_t i = 0; i < window[wi].count; ++i) {
                     const PooledSample& k = window[wi].samples[i];
-                    // Only samples within r of a centre of this tile count here.
-                    if (!(k.x > tx + 0.5 - r && k.x < tx + kRenderTile - 0.5 + r && k.y > ty + 0.5 - r &&
-                          k.y < ty + kRenderTile - 0.5 + r))
+                    // Only samples in the filter support [c − r, c + r) of a centre c of this block
+                    // count here (the support signed_pdf gives: a sample counts for a pixel whatever
+                    // block the pixel is in).
+                    if (!(k.x >= tx + 0.5 - r && k.x < tx_end - 0.5 + r && k.y >= ty + 0.5 - r &&
+                          k.y < ty_end - 0.5 + r))
                         continue;
                     const int bx = int(std::ceil(k.x - 0.5 - r)), by = int(std::ceil(k.y - 0.5 - r));
                     for (int j = 0; j < span; ++j) {
@@ -539,21 +559,20 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                             const std::uint32_t n = window[size_t(qy - y0) * size_t(ww) + size_t(qx - x0)].count;
                             if (!n) continue;
                             density += n * std::abs(fx[jx] * fy[jy]);
-                            reaches_tile = reaches_tile ||
-                                           (qx >= tx && qx < tx + kRenderTile && qy >= ty && qy < ty + kRenderTile);
+                            reaches_tile = reaches_tile || (qx >= tx && qx < tx_end && qy >= ty && qy < ty_end);
                         }
                     }
                     if (!reaches_tile) continue;
                     const double inv = 1 / density;
                     for (int jy = 0; jy < span; ++jy) {
                         const int qy = by + jy;
-                        if (qy < ty || qy >= ty + kRenderTile || qy >= res.height || fy[jy] == 0) continue;
+                        if (qy < ty || qy >= ty_end || fy[jy] == 0) continue;
                         for (int jx = 0; jx < span; ++jx) {
                             const int qx = bx + jx;
-                            if (qx < tx || qx >= tx + kRenderTile || qx >= res.width || fx[jx] == 0) continue;
+                            if (qx < tx || qx >= tx_end || fx[jx] == 0) continue;
                             if (!window[size_t(qy - y0) * size_t(ww) + size_t(qx - x0)].count) continue;
                             const double wq = fx[jx] * fy[jy] * inv;
-                            const size_t li = size_t(qy - ty) * kRenderTile + size_t(qx - tx);
+                            const size_t li = size_t(qy - ty) * bw + size_t(qx - tx);
                             for (int c = 0; c < 3; ++c) acc_xyz[3 * li + size_t(c)] += wq * k.xyz[c];
                             acc_w[li] += wq;
                             if (window[wi].spectra)
@@ -562,10 +581,10 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                         }
                     }
                 }
-            grid.for_each_pixel(tile, [&](size_t p) {
+            for_each_block_pixel([&](size_t p) {
                 if (!count_of[p]) return;
                 const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
-                const size_t li = size_t(y - ty) * kRenderTile + size_t(x - tx);
+                const size_t li = size_t(y - ty) * bw + size_t(x - tx);
                 const double den = acc_w[li];
                 // A filter with negative lobes can cancel the weights: keep the own estimate then.
                 if (!(den > 0)) return;
@@ -573,12 +592,12 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                 if (rs.spectral)
                     for (size_t j = 0; j < N; ++j) res.spectral[p * N + j] = float(acc_spec[li * N + j] / den);
             });
-            progress.advance();
+            for (int t = 0; t < block_tiles; ++t) progress.advance();
         }
     };
     arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass1); });
     if (adaptive) arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass2); });
-    if (pooled) arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass3); });
+    if (pooled) arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, blocks_x * blocks_y, 1), pass3); });
     progress.finish();
     res.timings.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     res.timings.refined_pixels = refined.load();
