@@ -65,6 +65,7 @@ struct Scratch {
     std::unique_ptr<spectral::FilmStack> stack;  // this thread's accumulator
     std::vector<SurfaceHit> hits;
     std::vector<float> spec;        // one sample's spectral radiance (weighted into the pixel's)
+    std::vector<double> thickness;  // trace(): the thickness at each of the ray's hits
     double first_thickness_nm = 0;  // of hits.front(), for the thickness AOV
     Counters counters, uncounted;   // this thread's rays and hits; `uncounted` for other ranks' pixels
     // Pooling: where sample_pixel keeps each sample (indexed by sample number), and its spectrum.
@@ -97,15 +98,22 @@ void trace(const FilmScene& scene, Scratch& s, const V3d& o, const V3d& d, std::
            float* spectral_out, Counters& counters) {
     spectral::FilmStack& stack = *s.stack;
     stack.begin(stream);
+    // Every film's thickness first: the noise evaluations are independent of each other and of
+    // the films' composition, and back to back the core overlaps them (each alone is a chain of
+    // dependent steps). A ray that ends early has evaluated the films behind it for nothing;
+    // the presets' rays do not end early.
+    s.thickness.resize(s.hits.size());
+    for (size_t i = 0; i < s.hits.size(); ++i) s.thickness[i] = scene.thickness_nm(s.hits[i].film, s.hits[i].position);
+    if (!s.hits.empty()) s.first_thickness_nm = s.thickness[0];
     V3d last = o;
-    for (const SurfaceHit& h : s.hits) {
+    for (size_t i = 0; i < s.hits.size(); ++i) {
+        const SurfaceHit& h = s.hits[i];
         V3d n = h.normal;
         double dn = d.dot(n);
         if (dn > 0) n = -n, dn = -dn;
         const double cos_i = std::min(1.0, -dn);
-        const double thick = scene.thickness_nm(h.film, h.position);
-        if (&h == &s.hits.front()) s.first_thickness_nm = thick;
-        const bool going = stack.add_film(thick, cos_i, scene.environment->lookup(h.position, d - n * (2.0 * dn)));
+        const bool going =
+            stack.add_film(s.thickness[i], cos_i, scene.environment->lookup(h.position, d - n * (2.0 * dn)));
         ++counters.hits;
         last = h.position;
         if (!going) {
