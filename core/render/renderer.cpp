@@ -64,8 +64,11 @@ struct SamplePool {
 struct Scratch {
     std::unique_ptr<spectral::FilmStack> stack;  // this thread's accumulator
     std::vector<SurfaceHit> hits;
-    std::vector<float> spec;        // one sample's spectral radiance (weighted into the pixel's)
-    std::vector<double> thickness;  // trace(): the thickness at each of the ray's hits
+    std::vector<float> spec;  // one sample's spectral radiance (weighted into the pixel's)
+    // trace(): at each of the ray's hits, the thickness, the cosine of incidence and the light
+    // seen in the mirror direction.
+    std::vector<double> thickness, cos_i;
+    std::vector<spectral::LightMix> reflected;
     double first_thickness_nm = 0;  // of hits.front(), for the thickness AOV
     Counters counters, uncounted;   // this thread's rays and hits; `uncounted` for other ranks' pixels
     // Pooling: where sample_pixel keeps each sample (indexed by sample number), and its spectrum.
@@ -98,24 +101,29 @@ void trace(const FilmScene& scene, Scratch& s, const V3d& o, const V3d& d, std::
            float* spectral_out, Counters& counters) {
     spectral::FilmStack& stack = *s.stack;
     stack.begin(stream);
-    // Every film's thickness first: the noise evaluations are independent of each other and of
-    // the films' composition, and back to back the core overlaps them (each alone is a chain of
-    // dependent steps). A ray that ends early has evaluated the films behind it for nothing;
-    // the presets' rays do not end early.
-    s.thickness.resize(s.hits.size());
-    for (size_t i = 0; i < s.hits.size(); ++i) s.thickness[i] = scene.thickness_nm(s.hits[i].film, s.hits[i].position);
-    if (!s.hits.empty()) s.first_thickness_nm = s.thickness[0];
-    V3d last = o;
-    for (size_t i = 0; i < s.hits.size(); ++i) {
+    // Every film's thickness and the light its mirror direction sees first: these are
+    // independent of each other and of the films' composition, and back to back the core overlaps
+    // them (each noise alone is a chain of dependent steps). A ray that ends early has evaluated
+    // the films behind it for nothing; the presets' rays do not end early.
+    const size_t nh = s.hits.size();
+    s.thickness.resize(nh);
+    s.cos_i.resize(nh);
+    s.reflected.resize(nh);
+    for (size_t i = 0; i < nh; ++i) s.thickness[i] = scene.thickness_nm(s.hits[i].film, s.hits[i].position);
+    for (size_t i = 0; i < nh; ++i) {
         const SurfaceHit& h = s.hits[i];
         V3d n = h.normal;
         double dn = d.dot(n);
         if (dn > 0) n = -n, dn = -dn;
-        const double cos_i = std::min(1.0, -dn);
-        const bool going =
-            stack.add_film(s.thickness[i], cos_i, scene.environment->lookup(h.position, d - n * (2.0 * dn)));
+        s.cos_i[i] = std::min(1.0, -dn);
+        s.reflected[i] = scene.environment->lookup(h.position, d - n * (2.0 * dn));
+    }
+    if (nh > 0) s.first_thickness_nm = s.thickness[0];
+    V3d last = o;
+    for (size_t i = 0; i < nh; ++i) {
+        const bool going = stack.add_film(s.thickness[i], s.cos_i[i], s.reflected[i]);
         ++counters.hits;
-        last = h.position;
+        last = s.hits[i].position;
         if (!going) {
             ++counters.early;
             break;
