@@ -38,16 +38,20 @@ inline double grad(std::uint32_t h, double x, double y, double z) {
     return double(kGradX[i]) * x + double(kGradY[i]) * y + double(kGradZ[i]) * z;
 }
 
-inline double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
-
-/// a + t (b − a), fused where the hardware fuses (as the vector path does).
-inline double lerp(double t, double a, double b) {
+/// a·b + c, fused where the hardware fuses (as the vector paths do).
+inline double madd(double a, double b, double c) {
 #if defined(__FMA__)
-    return std::fma(t, b - a, a);
+    return std::fma(a, b, c);
 #else
-    return a + t * (b - a);
+    return a * b + c;
 #endif
 }
+
+/// 6t⁵ − 15t⁴ + 10t³ as ((t·t)·t) · ((6t − 15)t + 10), as the vector path rounds it.
+inline double fade(double t) { return t * t * t * madd(madd(t, 6, -15), t, 10); }
+
+/// a + t (b − a).
+inline double lerp(double t, double a, double b) { return madd(t, b - a, a); }
 
 }  // namespace
 
@@ -151,20 +155,159 @@ void cell_noise3(const LatticeCell& c, const std::uint32_t seeds[3], double out[
 
 #endif
 
+#ifdef PLATEAU_NOISE_AVX2
+
+namespace {
+
+// The octave-lane fbm keeps some 30 vectors live: compiled for AVX-512VL it has the 32 ymm
+// registers it needs (with AVX2's 16 it spills and is slower than one octave at a time). The
+// instructions are the same 256-bit operations, so its results equal the AVX2 path's; it runs
+// where the CPU has AVX-512 (checked once).
+#define PLATEAU_WIDE __attribute__((target("avx2,fma,avx512f,avx512vl,avx512dq")))
+
+/// fade() of four offsets, rounded as fade() is: ((t·t)·t) · ((6t − 15)t + 10), inner steps fused.
+PLATEAU_WIDE inline __m256d fade4(__m256d t) {
+    const __m256d poly =
+        _mm256_fmadd_pd(_mm256_fmadd_pd(t, _mm256_set1_pd(6), _mm256_set1_pd(-15)), t, _mm256_set1_pd(10));
+    return _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(t, t), t), poly);
+}
+
+/// A gradient component of each lane's hash h: the 16-entry table by h's low 4 bits (`high` holds
+/// bit 3 in the sign bit), as noise_from_mix looks it up.
+PLATEAU_WIDE inline __m256 gradient_component(const float* table, __m256i h, __m256 high) {
+    const __m256 lo = _mm256_permutevar8x32_ps(_mm256_load_ps(table), h);
+    const __m256 hi = _mm256_permutevar8x32_ps(_mm256_load_ps(table + 8), h);
+    return _mm256_blendv_ps(lo, hi, high);
+}
+
+/// Four corners' gradients dotted with their offsets, rounded as noise_from_mix does.
+PLATEAU_WIDE inline __m256d corner_dot(__m128 gx, __m128 gy, __m128 gz, __m256d dx, __m256d dy, __m256d dz) {
+    const __m256d p = _mm256_mul_pd(_mm256_cvtps_pd(gx), dx);
+    return _mm256_fmadd_pd(_mm256_cvtps_pd(gz), dz, _mm256_fmadd_pd(_mm256_cvtps_pd(gy), dy, p));
+}
+
+/// Four octaves' noises at once, one octave per lane: lane o is cell_noise(lattice_cell(F[o]·x,
+/// F[o]·y, F[o]·z), seed[o]) bit for bit. The cells, the corners' hashes (two corners' four
+/// octaves per 8-lane vector) and the blends run across the octaves. False (nothing written)
+/// when a lattice corner leaves the int32 range, where the lane conversion would differ from
+/// lattice_cell's wrap; the caller then goes on one octave at a time.
+PLATEAU_WIDE bool octave_noises4(double x, double y, double z, __m256d F, __m128i s4, double out[4]) {
+    const __m256d px = _mm256_mul_pd(F, _mm256_set1_pd(x)), py = _mm256_mul_pd(F, _mm256_set1_pd(y)),
+                  pz = _mm256_mul_pd(F, _mm256_set1_pd(z));
+    const __m256d fx = _mm256_floor_pd(px), fy = _mm256_floor_pd(py), fz = _mm256_floor_pd(pz);
+    const __m256d lim = _mm256_set1_pd(2147483647.0), sign = _mm256_set1_pd(-0.0);
+    const __m256d ok = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(_mm256_andnot_pd(sign, fx), lim, _CMP_LT_OQ),
+                                                   _mm256_cmp_pd(_mm256_andnot_pd(sign, fy), lim, _CMP_LT_OQ)),
+                                     _mm256_cmp_pd(_mm256_andnot_pd(sign, fz), lim, _CMP_LT_OQ));
+    if (_mm256_movemask_pd(ok) != 0xF) return false;
+    const __m256d ox = _mm256_sub_pd(px, fx), oy = _mm256_sub_pd(py, fy), oz = _mm256_sub_pd(pz, fz);
+    const __m256d u = fade4(ox), v = fade4(oy), w = fade4(oz);
+    const __m128i kx = _mm_set1_epi32(int(kHashX)), ky = _mm_set1_epi32(int(kHashY)), kz = _mm_set1_epi32(int(kHashZ));
+    const __m128i mx0 = _mm_mullo_epi32(_mm256_cvttpd_epi32(fx), kx), mx1 = _mm_add_epi32(mx0, kx);
+    const __m128i my0 = _mm_mullo_epi32(_mm256_cvttpd_epi32(fy), ky), my1 = _mm_add_epi32(my0, ky);
+    const __m128i mz0 = _mm_mullo_epi32(_mm256_cvttpd_epi32(fz), kz), mz1 = _mm_add_epi32(mz0, kz);
+    const __m256i sx = _mm256_set_m128i(_mm_xor_si128(mx1, s4), _mm_xor_si128(mx0, s4));
+    const __m256d dx1 = _mm256_sub_pd(ox, _mm256_set1_pd(1));
+    const __m256d dy1 = _mm256_sub_pd(oy, _mm256_set1_pd(1)), dz1 = _mm256_sub_pd(oz, _mm256_set1_pd(1));
+    __m256d e[2][2];
+    for (int j = 0; j < 2; ++j)
+        for (int k = 0; k < 2; ++k) {
+            const __m128i myz = _mm_xor_si128(j ? my1 : my0, k ? mz1 : mz0);
+            __m256i h = _mm256_xor_si256(sx, _mm256_set_m128i(myz, myz));
+            h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 16));
+            h = _mm256_mullo_epi32(h, _mm256_set1_epi32(int(kMix1)));
+            h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 15));
+            h = _mm256_mullo_epi32(h, _mm256_set1_epi32(int(kMix2)));
+            h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 16));
+            const __m256 high = _mm256_castsi256_ps(_mm256_slli_epi32(h, 28));
+            const __m256 gx = gradient_component(kGradX, h, high), gy = gradient_component(kGradY, h, high),
+                         gz = gradient_component(kGradZ, h, high);
+            const __m256d dy = j ? dy1 : oy, dz = k ? dz1 : oz;
+            const __m256d n0 = corner_dot(_mm256_castps256_ps128(gx), _mm256_castps256_ps128(gy),
+                                          _mm256_castps256_ps128(gz), ox, dy, dz);
+            const __m256d n1 = corner_dot(_mm256_extractf128_ps(gx, 1), _mm256_extractf128_ps(gy, 1),
+                                          _mm256_extractf128_ps(gz, 1), dx1, dy, dz);
+            e[j][k] = _mm256_fmadd_pd(u, _mm256_sub_pd(n1, n0), n0);
+        }
+    const __m256d f0 = _mm256_fmadd_pd(v, _mm256_sub_pd(e[1][0], e[0][0]), e[0][0]);
+    const __m256d f1 = _mm256_fmadd_pd(v, _mm256_sub_pd(e[1][1], e[0][1]), e[0][1]);
+    _mm256_storeu_pd(out, _mm256_fmadd_pd(w, _mm256_sub_pd(f1, f0), f0));
+    return true;
+}
+
+/// fbm()'s sum over the first `done` octaves (a multiple of 4), four at a time, leaving amp and
+/// freq at octave `done`'s.
+PLATEAU_WIDE double fbm_wide(double x, double y, double z, std::uint32_t seed, int octaves, double gain,
+                             double lacunarity, int& done, double& amp, double& freq) {
+    double sum = 0;
+    int o = 0;
+    while (octaves - o >= 4) {
+        const double f0 = freq, f1 = f0 * lacunarity, f2 = f1 * lacunarity, f3 = f2 * lacunarity;
+        const __m256d F = _mm256_setr_pd(f0, f1, f2, f3);
+        const __m128i lane = _mm_add_epi32(_mm_set1_epi32(o), _mm_setr_epi32(0, 1, 2, 3));
+        const __m128i seeds =
+            _mm_add_epi32(_mm_set1_epi32(int(seed)), _mm_mullo_epi32(_mm_set1_epi32(int(0x9E3779B9u)), lane));
+        alignas(32) double noise[4];
+        if (!octave_noises4(x, y, z, F, seeds, noise)) break;
+        for (int i = 0; i < 4; ++i) {
+            sum = madd(amp, noise[i], sum);
+            amp *= gain;
+        }
+        freq = f3 * lacunarity;
+        o += 4;
+    }
+    done = o;
+    return sum;
+}
+
+const bool kWide = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+           __builtin_cpu_supports("avx512dq");
+}();
+
+}  // namespace
+
+#endif
+
 double fbm(double x, double y, double z, std::uint32_t seed, int octaves, double gain, double lacunarity) {
     double sum = 0, amp = 1, freq = 1;
-    for (int o = 0; o < octaves; ++o) {
+    int o = 0;
+#ifdef PLATEAU_NOISE_AVX2
+    if (kWide) sum = fbm_wide(x, y, z, seed, octaves, gain, lacunarity, o, amp, freq);
+#endif
+    for (; o < octaves; ++o) {
         const LatticeCell c = lattice_cell(freq * x, freq * y, freq * z);
         const std::uint32_t s = seed + 0x9E3779B9u * static_cast<std::uint32_t>(o);
 #ifdef PLATEAU_NOISE_AVX2
-        sum += amp * noise_from_mix(c, corner_mix(c), s);
+        sum = madd(amp, noise_from_mix(c, corner_mix(c), s), sum);
 #else
-        sum += amp * cell_noise_scalar(c, s);
+        sum = madd(amp, cell_noise_scalar(c, s), sum);
 #endif
         amp *= gain;
         freq *= lacunarity;
     }
     return sum;
+}
+
+double fbm_by_octave(double x, double y, double z, std::uint32_t seed, int octaves, double gain, double lacunarity) {
+    double sum = 0, amp = 1, freq = 1;
+    for (int o = 0; o < octaves; ++o) {
+        const LatticeCell c = lattice_cell(freq * x, freq * y, freq * z);
+        const std::uint32_t s = seed + 0x9E3779B9u * static_cast<std::uint32_t>(o);
+        sum = madd(amp, cell_noise_scalar(c, s), sum);
+        amp *= gain;
+        freq *= lacunarity;
+    }
+    return sum;
+}
+
+bool fbm_is_octave_vectorised() {
+#ifdef PLATEAU_NOISE_AVX2
+    return kWide;
+#else
+    return false;
+#endif
 }
 
 #ifndef PLATEAU_NOISE_AVX2

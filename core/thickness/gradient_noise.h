@@ -4,8 +4,9 @@
 //
 // A lattice cell (its corner, offsets and fades) is computed once and may serve several seeds
 // (the domain warp's three noises share one point). cell_noise() evaluates the eight corners
-// together with AVX2 when the build targets it, else one corner at a time; both paths compute
-// the same products, sums and blends in the same order, so they agree bit for bit
+// together with AVX2 when the build targets it, else one corner at a time, and fbm() runs four
+// octaves across the lanes where the CPU has AVX-512VL; all paths compute the same products,
+// sums and blends in the same order, so they agree bit for bit
 // (tests/thickness/gradient_noise_test.cpp).
 
 #include <cstdint>
@@ -33,9 +34,13 @@ double cell_noise_scalar(const LatticeCell& c, std::uint32_t seed);
 bool cell_noise_is_vectorised();
 
 /// Fractal Brownian motion: Σₒ gainᵒ · gradient_noise(lacunarityᵒ · (x, y, z), seed + 0x9E3779B9·o)
-/// over o = 0 … octaves − 1, summed in octave order (the octaves' independent noises overlap in
-/// the core instead of waiting for each other behind a call).
+/// over o = 0 … octaves − 1, each term fused into the sum in octave order. On CPUs with
+/// AVX-512VL four octaves run at once, one per vector lane.
 double fbm(double x, double y, double z, std::uint32_t seed, int octaves, double gain, double lacunarity);
+/// The same sum one octave and one corner at a time (the reference fbm() is tested against).
+double fbm_by_octave(double x, double y, double z, std::uint32_t seed, int octaves, double gain, double lacunarity);
+/// True when fbm() runs octaves across vector lanes on this CPU.
+bool fbm_is_octave_vectorised();
 
 /// 3D gradient noise at a point, about [−1, 1]; 0 at lattice points.
 inline double gradient_noise(double x, double y, double z, std::uint32_t seed) {
