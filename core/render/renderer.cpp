@@ -104,7 +104,7 @@ void trace(const FilmScene& scene, Scratch& s, const V3d& o, const V3d& d, std::
     // Every film's thickness and the light its mirror direction sees first: these are
     // independent of each other and of the films' composition, and back to back the core overlaps
     // them (each noise alone is a chain of dependent steps). A ray that ends early has evaluated
-    // the films behind it for nothing; the presets' rays do not end early.
+    // the films behind it for nothing: 2 in 10 000 rays of the 120cell and hypercube presets.
     const size_t nh = s.hits.size();
     s.thickness.resize(nh);
     s.cos_i.resize(nh);

@@ -30,8 +30,10 @@ struct Prepared {
 };
 
 const Prepared& prepared(const std::string& preset) {
-    static std::map<std::string, std::unique_ptr<Prepared>> cache;
-    auto& p = cache[preset];
+    // Never destroyed: the scenes' Embree devices must not be released by static destructors at
+    // exit, after Embree's own statics are gone (rtcReleaseDevice then throws and terminates).
+    static auto* const cache = new std::map<std::string, std::unique_ptr<Prepared>>;
+    auto& p = (*cache)[preset];
     if (!p) p = std::make_unique<Prepared>(preset);
     return *p;
 }
