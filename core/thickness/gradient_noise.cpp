@@ -105,32 +105,47 @@ inline __m256i corner_mix(const LatticeCell& c) {
     return _mm256_xor_si256(m, _mm256_mullo_epi32(Z, _mm256_set1_epi32(int(kHashZ))));
 }
 
-/// The noise for one seed, from the corners' mix.
-inline double noise_from_mix(const LatticeCell& c, __m256i mix, std::uint32_t seed) {
-    __m256i h = _mm256_xor_si256(_mm256_set1_epi32(int(seed)), mix);
+/// The lattice hash of eight (seed ^ coordinate mix) values, one per lane (hash() above).
+inline __m256i hash8(__m256i h) {
     h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 16));
     h = _mm256_mullo_epi32(h, _mm256_set1_epi32(int(kMix1)));
     h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 15));
     h = _mm256_mullo_epi32(h, _mm256_set1_epi32(int(kMix2)));
-    h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 16));
-    // Gradient components: two 8-entry permutes on the low 3 bits, bit 3 (moved to the sign
-    // bit) chooses between them.
+    return _mm256_xor_si256(h, _mm256_srli_epi32(h, 16));
+}
+
+/// The eight lanes' gradients, one component per vector: two 8-entry permutes on the hash's low
+/// 3 bits, bit 3 (moved to the sign bit) chooses between them.
+struct Gradients8 {
+    __m256 x, y, z;
+};
+inline Gradients8 gradients8(__m256i h) {
     const __m256 high = _mm256_castsi256_ps(_mm256_slli_epi32(h, 28));
     const auto component = [&](const float* table) {
         const __m256 lo = _mm256_permutevar8x32_ps(_mm256_load_ps(table), h);
         const __m256 hi = _mm256_permutevar8x32_ps(_mm256_load_ps(table + 8), h);
         return _mm256_blendv_ps(lo, hi, high);
     };
-    const __m256 gx = component(kGradX), gy = component(kGradY), gz = component(kGradZ);
+    return {component(kGradX), component(kGradY), component(kGradZ)};
+}
+
+/// Four corners' gradients (lanes 0–3 of g, or 4–7 with `upper`) dotted with their offsets:
+/// gx·dx, then + gy·dy, then + gz·dz, fused.
+inline __m256d corner_dot(const Gradients8& g, bool upper, __m256d dx, __m256d dy, __m256d dz) {
+    const __m128 gx = upper ? _mm256_extractf128_ps(g.x, 1) : _mm256_castps256_ps128(g.x);
+    const __m128 gy = upper ? _mm256_extractf128_ps(g.y, 1) : _mm256_castps256_ps128(g.y);
+    const __m128 gz = upper ? _mm256_extractf128_ps(g.z, 1) : _mm256_castps256_ps128(g.z);
+    const __m256d p = _mm256_mul_pd(_mm256_cvtps_pd(gx), dx);
+    return _mm256_fmadd_pd(_mm256_cvtps_pd(gz), dz, _mm256_fmadd_pd(_mm256_cvtps_pd(gy), dy, p));
+}
+
+/// The noise for one seed, from the corners' mix.
+inline double noise_from_mix(const LatticeCell& c, __m256i mix, std::uint32_t seed) {
+    const Gradients8 g = gradients8(hash8(_mm256_xor_si256(_mm256_set1_epi32(int(seed)), mix)));
     const __m256d dy = _mm256_setr_pd(c.y, c.y - 1, c.y, c.y - 1);
     const __m256d dz = _mm256_setr_pd(c.z, c.z, c.z - 1, c.z - 1);
-    const auto dot = [&](__m128 gx4, __m128 gy4, __m128 gz4, double dx) {
-        const __m256d p = _mm256_mul_pd(_mm256_cvtps_pd(gx4), _mm256_set1_pd(dx));
-        return _mm256_fmadd_pd(_mm256_cvtps_pd(gz4), dz, _mm256_fmadd_pd(_mm256_cvtps_pd(gy4), dy, p));
-    };
-    const __m256d n0 = dot(_mm256_castps256_ps128(gx), _mm256_castps256_ps128(gy), _mm256_castps256_ps128(gz), c.x);
-    const __m256d n1 =
-        dot(_mm256_extractf128_ps(gx, 1), _mm256_extractf128_ps(gy, 1), _mm256_extractf128_ps(gz, 1), c.x - 1);
+    const __m256d n0 = corner_dot(g, false, _mm256_set1_pd(c.x), dy, dz);
+    const __m256d n1 = corner_dot(g, true, _mm256_set1_pd(c.x - 1), dy, dz);
     // Along x: e(j,k) in lanes (0,0), (1,0), (0,1), (1,1).
     const __m256d e = _mm256_fmadd_pd(_mm256_set1_pd(c.u), _mm256_sub_pd(n1, n0), n0);
     // Along y: lanes 0 and 2 hold k = 0 and k = 1.
@@ -172,20 +187,6 @@ PLATEAU_WIDE inline __m256d fade4(__m256d t) {
     return _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(t, t), t), poly);
 }
 
-/// A gradient component of each lane's hash h: the 16-entry table by h's low 4 bits (`high` holds
-/// bit 3 in the sign bit), as noise_from_mix looks it up.
-PLATEAU_WIDE inline __m256 gradient_component(const float* table, __m256i h, __m256 high) {
-    const __m256 lo = _mm256_permutevar8x32_ps(_mm256_load_ps(table), h);
-    const __m256 hi = _mm256_permutevar8x32_ps(_mm256_load_ps(table + 8), h);
-    return _mm256_blendv_ps(lo, hi, high);
-}
-
-/// Four corners' gradients dotted with their offsets, rounded as noise_from_mix does.
-PLATEAU_WIDE inline __m256d corner_dot(__m128 gx, __m128 gy, __m128 gz, __m256d dx, __m256d dy, __m256d dz) {
-    const __m256d p = _mm256_mul_pd(_mm256_cvtps_pd(gx), dx);
-    return _mm256_fmadd_pd(_mm256_cvtps_pd(gz), dz, _mm256_fmadd_pd(_mm256_cvtps_pd(gy), dy, p));
-}
-
 /// Four octaves' noises at once, one octave per lane: lane o is cell_noise(lattice_cell(F[o]·x,
 /// F[o]·y, F[o]·z), seed[o]) bit for bit. The cells, the corners' hashes (two corners' four
 /// octaves per 8-lane vector) and the blends run across the octaves. False (nothing written)
@@ -213,20 +214,9 @@ PLATEAU_WIDE bool octave_noises4(double x, double y, double z, __m256d F, __m128
     for (int j = 0; j < 2; ++j)
         for (int k = 0; k < 2; ++k) {
             const __m128i myz = _mm_xor_si128(j ? my1 : my0, k ? mz1 : mz0);
-            __m256i h = _mm256_xor_si256(sx, _mm256_set_m128i(myz, myz));
-            h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 16));
-            h = _mm256_mullo_epi32(h, _mm256_set1_epi32(int(kMix1)));
-            h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 15));
-            h = _mm256_mullo_epi32(h, _mm256_set1_epi32(int(kMix2)));
-            h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 16));
-            const __m256 high = _mm256_castsi256_ps(_mm256_slli_epi32(h, 28));
-            const __m256 gx = gradient_component(kGradX, h, high), gy = gradient_component(kGradY, h, high),
-                         gz = gradient_component(kGradZ, h, high);
+            const Gradients8 g = gradients8(hash8(_mm256_xor_si256(sx, _mm256_set_m128i(myz, myz))));
             const __m256d dy = j ? dy1 : oy, dz = k ? dz1 : oz;
-            const __m256d n0 = corner_dot(_mm256_castps256_ps128(gx), _mm256_castps256_ps128(gy),
-                                          _mm256_castps256_ps128(gz), ox, dy, dz);
-            const __m256d n1 = corner_dot(_mm256_extractf128_ps(gx, 1), _mm256_extractf128_ps(gy, 1),
-                                          _mm256_extractf128_ps(gz, 1), dx1, dy, dz);
+            const __m256d n0 = corner_dot(g, false, ox, dy, dz), n1 = corner_dot(g, true, dx1, dy, dz);
             e[j][k] = _mm256_fmadd_pd(u, _mm256_sub_pd(n1, n0), n0);
         }
     const __m256d f0 = _mm256_fmadd_pd(v, _mm256_sub_pd(e[1][0], e[0][0]), e[0][0]);
