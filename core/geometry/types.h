@@ -43,9 +43,6 @@ struct PreparedRay {
     explicit PreparedRay(const Ray& r) : ray(r), length(r.direction.length()), inv_length(1 / length) {
         unit = r.direction * inv_length;
     }
-    /// From values worked out as the constructor above does.
-    PreparedRay(const Ray& r, const Vec3& unit_direction, double len, double inv_len)
-        : ray(r), unit(unit_direction), length(len), inv_length(inv_len) {}
 };
 
 /// A ray–film intersection.

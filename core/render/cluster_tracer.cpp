@@ -16,17 +16,18 @@ public:
     size_t count() const override { return m_c.films().size(); }
     Imath::Box3d bounds(size_t film) const override { return m_c.film_bounds(int(film)); }
     int intersect(size_t film, const V3d& o, const V3d& d, double tmin, double tmax, SurfaceHit out[2]) const override {
-        return intersect(film, UnitRay(o, d), tmin, tmax, out);
+        return intersect(film, geometry::PreparedRay(geometry::Ray{o, d}), tmin, tmax, out);
     }
-    int intersect(size_t film, const UnitRay& r, double tmin, double tmax, SurfaceHit out[2]) const override {
+    int intersect(size_t film, const geometry::PreparedRay& ray, double tmin, double tmax,
+                  SurfaceHit out[2]) const override {
         // Straight into the tracer's hits (what intersect_film_all's Hit would hold, computed alike).
-        const geometry::PreparedRay ray(geometry::Ray{r.o, r.d}, r.unit, r.length, r.inv_length);
+        const V3d &o = ray.ray.origin, &d = ray.ray.direction;
         double t[2];
         const int n = m_c.film_hits(int(film), ray, tmin, tmax, t);
         const geometry::FilmSurface& surface = m_c.film_surface(int(film));
         for (int i = 0; i < n; ++i) {
             out[i].t = t[i];
-            out[i].position = r.o + t[i] * r.d;
+            out[i].position = o + t[i] * d;
             out[i].normal = surface.normal_at(out[i].position).normalized();
             out[i].film = int(film);
         }

@@ -26,8 +26,8 @@ struct HitContext {
     bool found;
     const AnalyticFilms* analytic;
     const FilmMesh* mesh;
-    V3d o, d;            // the ray in double precision
-    const UnitRay* ray;  // the same, with its unit direction (for the analytic films)
+    V3d o, d;                          // the ray in double precision
+    const geometry::PreparedRay* ray;  // the same, with its unit direction (for the analytic films)
     double tmin, tmax;
 };
 
@@ -191,7 +191,7 @@ bool trace(const EmbreeScene& s, HitContext& ctx, const V3d& o, const V3d& d, do
     ctx.mesh = s.mesh;
     ctx.o = o;
     ctx.d = d;
-    const UnitRay prepared(o, d);
+    const geometry::PreparedRay prepared(geometry::Ray{o, d});
     ctx.ray = &prepared;
     ctx.tmin = tmin;
     ctx.tmax = tmax;

@@ -18,6 +18,8 @@
 #include <memory>
 #include <vector>
 
+#include "geometry/types.h"
+
 namespace plateau::render {
 
 /// One ray–film intersection.
@@ -29,17 +31,6 @@ struct SurfaceHit {
     int film = -1;
 };
 
-/// A ray as a traversal tests it against many films: origin, direction, and the unit direction
-/// and 1/|direction| worked out once (|d|, 1/|d|, d · 1/|d|, in that order).
-struct UnitRay {
-    Imath::V3d o, d, unit;
-    double length = 1, inv_length = 1;
-    UnitRay(const Imath::V3d& origin, const Imath::V3d& direction)
-        : o(origin), d(direction), length(direction.length()), inv_length(1 / length) {
-        unit = direction * inv_length;
-    }
-};
-
 /// Analytic films, implemented by an adapter over a geometry cluster.
 class AnalyticFilms {
 public:
@@ -49,9 +40,11 @@ public:
     /// Writes the hits of `film` with the ray in (tmin, tmax) to out (at most 2), returns how many.
     virtual int intersect(size_t film, const Imath::V3d& o, const Imath::V3d& d, double tmin, double tmax,
                           SurfaceHit out[2]) const = 0;
-    /// The same hits for a prepared ray (what a traversal calls); by default the above.
-    virtual int intersect(size_t film, const UnitRay& r, double tmin, double tmax, SurfaceHit out[2]) const {
-        return intersect(film, r.o, r.d, tmin, tmax, out);
+    /// The same hits for a ray prepared once per traversal (what a traversal calls, with its unit
+    /// direction worked out once for all candidate films); by default the above.
+    virtual int intersect(size_t film, const geometry::PreparedRay& r, double tmin, double tmax,
+                          SurfaceHit out[2]) const {
+        return intersect(film, r.ray.origin, r.ray.direction, tmin, tmax, out);
     }
 };
 
