@@ -475,8 +475,6 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     // Pass 3 runs over the ranks' blocks of kOwnerBlockTiles² tiles (64×64 pixels), not single
     // tiles: a window of reach pixels around 64×64 re-reads 13 % of its samples, around 16×16 56 %.
     constexpr int kBlock = kOwnerBlockTiles * kRenderTile;
-    const long blocks_x = (grid.tiles_x + kOwnerBlockTiles - 1) / kOwnerBlockTiles,
-               blocks_y = (grid.tiles_y + kOwnerBlockTiles - 1) / kOwnerBlockTiles;
     const auto pass3 = [&](const tbb::blocked_range<long>& range) {
         Scratch& s = scratch.local();
         if (!s.stack) s.stack = stack->clone();
@@ -488,13 +486,11 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
         std::vector<Source> window;
         std::vector<double> acc_xyz, acc_w, acc_spec;  // this block's pooled sums
         for (long block = range.begin(); block != range.end(); ++block) {
-            // The block's pixels [tx, tx_end) × [ty, ty_end), its tiles, and its owner (every
-            // tile of a block has the same one).
-            const int block_x = int(block % blocks_x), block_y = int(block / blocks_x);
-            const int tx = block_x * kBlock, ty = block_y * kBlock;
+            // The block's owner (every tile of a block has it), its pixels [tx, tx_end) ×
+            // [ty, ty_end) and its tiles.
+            if (grid.block_owner(block, rs.tile_ranks) != rs.tile_rank) continue;
+            const int tx = int(block % grid.blocks_x()) * kBlock, ty = int(block / grid.blocks_x()) * kBlock;
             const int tx_end = std::min(res.width, tx + kBlock), ty_end = std::min(res.height, ty + kBlock);
-            const long first_tile = long(block_y * kOwnerBlockTiles) * grid.tiles_x + long(block_x * kOwnerBlockTiles);
-            if (grid.owner(first_tile, rs.tile_ranks) != rs.tile_rank) continue;
             const int block_tiles =
                 ((tx_end - tx + kRenderTile - 1) / kRenderTile) * ((ty_end - ty + kRenderTile - 1) / kRenderTile);
             const auto for_each_block_pixel = [&](auto&& f) {
@@ -613,7 +609,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     };
     arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass1); });
     if (adaptive) arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, ntiles, 1), pass2); });
-    if (pooled) arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, blocks_x * blocks_y, 1), pass3); });
+    if (pooled) arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, grid.block_count(), 1), pass3); });
     progress.finish();
     res.timings.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     res.timings.refined_pixels = refined.load();

@@ -112,12 +112,14 @@ struct TileGrid {
           tiles_x((w + kRenderTile - 1) / kRenderTile),
           tiles_y((h + kRenderTile - 1) / kRenderTile) {}
     long count() const { return long(tiles_x) * tiles_y; }
-    /// The rank (of `ranks`) that renders tile t: its block's index, round-robin.
+    /// Blocks of kOwnerBlockTiles × kOwnerBlockTiles tiles, row by row (the last ones clipped).
+    long blocks_x() const { return (tiles_x + kOwnerBlockTiles - 1) / kOwnerBlockTiles; }
+    long block_count() const { return blocks_x() * ((tiles_y + kOwnerBlockTiles - 1) / kOwnerBlockTiles); }
+    /// The rank (of `ranks`) that renders block b: round-robin.
+    int block_owner(long b, int ranks) const { return ranks <= 1 ? 0 : int(b % ranks); }
+    /// The rank (of `ranks`) that renders tile t: its block's.
     int owner(long t, int ranks) const {
-        if (ranks <= 1) return 0;
-        const long bx = (t % tiles_x) / kOwnerBlockTiles, by = (t / tiles_x) / kOwnerBlockTiles;
-        const long blocks_x = (tiles_x + kOwnerBlockTiles - 1) / kOwnerBlockTiles;
-        return int((by * blocks_x + bx) % ranks);
+        return block_owner((t / tiles_x) / kOwnerBlockTiles * blocks_x() + (t % tiles_x) / kOwnerBlockTiles, ranks);
     }
     /// The tile holding pixel p.
     long tile_of(size_t p) const {
