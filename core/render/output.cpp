@@ -23,14 +23,24 @@ std::string spectral_channel_name(double lambda_nm) {
     return s;
 }
 
+namespace {
+/// f(first, n) for the blocks [first, first + n) of 16384 RGB pixels (3 floats each) of an image
+/// of `floats` values, on all cores: blocks that stay in cache, a 1080p frame being 2 million
+/// pixels.
+template <class F>
+void in_pixel_blocks(size_t floats, F&& f) {
+    constexpr size_t kBlock = 3 * 16384;
+    tbb::parallel_for(size_t(0), (floats + kBlock - 1) / kBlock, [&](size_t b) {
+        const size_t first = b * kBlock;
+        f(first, std::min(kBlock, floats - first));
+    });
+}
+}  // namespace
+
 std::vector<float> render_rgb(const RenderResult& r, const std::string& colorspace) {
     std::vector<float> rgb = r.xyz;
-    // In blocks on all cores (a 1080p frame is 2 million pixels).
-    constexpr size_t kBlock = 3 * 16384;
-    tbb::parallel_for(size_t(0), (rgb.size() + kBlock - 1) / kBlock, [&](size_t b) {
-        const size_t first = b * kBlock;
-        io::ocio_convert(std::span<float>(rgb).subspan(first, std::min(kBlock, rgb.size() - first)), io::kXYZ_D65,
-                         colorspace);
+    in_pixel_blocks(rgb.size(), [&](size_t first, size_t n) {
+        io::ocio_convert(std::span<float>(rgb).subspan(first, n), io::kXYZ_D65, colorspace);
     });
     return rgb;
 }
@@ -120,10 +130,8 @@ bool whole_numbers_fit_half(const std::vector<float>& plane) {
 std::vector<std::uint8_t> render_png_pixels(const std::vector<float>& rgb, const io::ImageLook& look,
                                             const std::string& view) {
     std::vector<std::uint8_t> px(rgb.size());
-    // In parallel blocks that stay in cache, instead of a display copy of the whole image.
-    constexpr size_t kBlock = 3 * 16384;
-    tbb::parallel_for(size_t(0), (rgb.size() + kBlock - 1) / kBlock, [&](size_t b) {
-        const size_t first = b * kBlock, n = std::min(kBlock, rgb.size() - first);
+    // In blocks, instead of a display copy of the whole image.
+    in_pixel_blocks(rgb.size(), [&](size_t first, size_t n) {
         std::vector<float> block(rgb.begin() + long(first), rgb.begin() + long(first + n));
         io::ocio_display_image(block, look, view);
         // floor(v + 0.5) in double is lround(v) for v >= 0, and vectorises.
