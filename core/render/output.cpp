@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 #include <thread>
+#include <utility>
 
 #include "common/error.h"
 #include "io/atomic_file.h"
@@ -146,33 +147,33 @@ std::vector<std::uint8_t> render_png_pixels(const RenderResult& r, const io::Ima
     return render_png_pixels(render_rgb(r, io::kLinearRec709), look, view);
 }
 
-double write_render_outputs(const RenderResult& r, const OutputSettings& o,
-                            const std::vector<io::ImageAttribute>& metadata) {
-    const io::ImageLook look = display_look(r, o);
-    const double exposure = look.exposure_stops;
+namespace {
+/// write_render_outputs with the image's linear Rec.709 colour `lin` (3 floats per pixel; empty
+/// when neither the PNG nor an EXR in lin_rec709 is asked for) and the PNG's look.
+void write_outputs(const RenderResult& r, const std::vector<float>& lin, const io::ImageLook& look,
+                   const OutputSettings& o, const std::vector<io::ImageAttribute>& metadata) {
     const std::string view = ocio_view_name(o.view);
     // The EXR, the PNG and the OCIO config appear together or not at all.
     io::OutputGroup group;
+    // The PNG's pixels first, on every core (the display transform). Its zlib stream is one
+    // serial job: it runs on its own thread while OpenEXR converts and compresses the EXR on the
+    // others, instead of being left alone on one core after the EXR is done.
+    std::vector<std::uint8_t> png_pixels;
+    if (!o.png.empty()) png_pixels = render_png_pixels(lin, look, view);
     std::exception_ptr png_error, exr_error;
-    // Linear Rec.709 once: the PNG's input, and the EXR's colour in its default colour space.
-    const bool exr_709 = o.colorspace == io::kLinearRec709;
-    const std::vector<float> lin =
-        !o.png.empty() || (!o.exr.empty() && exr_709) ? render_rgb(r, io::kLinearRec709) : std::vector<float>{};
-    // The PNG (display transform, 8 bits, zlib) on its own thread while the EXR compresses.
     std::thread png_thread;
     if (!o.png.empty())
         png_thread = std::thread([&] {
             try {
-                const std::vector<std::uint8_t> px = render_png_pixels(lin, look, view);
                 auto attrs = metadata;
                 char buf[64];
-                std::snprintf(buf, sizeof buf, "%+.3f", exposure);
+                std::snprintf(buf, sizeof buf, "%+.3f", look.exposure_stops);
                 attrs.push_back({"plateau:exposure_stops", std::string(buf)});
                 attrs.push_back({"plateau:view", "sRGB / " + view});
                 attrs.push_back({"plateau:gamut_compression", std::string(o.gamut_compress ? "on" : "off")});
                 io::PngStorage storage;
                 storage.level = o.png_level;
-                io::write_png(o.png, r.width, r.height, 3, px, attrs, storage);
+                io::write_png(o.png, r.width, r.height, 3, png_pixels, attrs, storage);
             } catch (...) {
                 png_error = std::current_exception();
             }
@@ -180,6 +181,7 @@ double write_render_outputs(const RenderResult& r, const OutputSettings& o,
     try {
         if (!o.exr.empty()) {
             // Written straight from the render's planes: no interleaved copy of the image.
+            const bool exr_709 = o.colorspace == io::kLinearRec709;
             const std::vector<float> other = exr_709 ? std::vector<float>{} : render_rgb(r, o.colorspace);
             const std::vector<float>& rgb = exr_709 ? lin : other;
             std::vector<io::ImageChannel> channels = {
@@ -210,7 +212,37 @@ double write_render_outputs(const RenderResult& r, const OutputSettings& o,
     if (png_error) std::rethrow_exception(png_error);
     if (!o.ocio.empty()) io::write_ocio_image_config(o.ocio, look);
     group.commit();
-    return exposure;
+}
+
+bool needs_linear_rec709(const OutputSettings& o) {
+    return !o.png.empty() || (!o.exr.empty() && o.colorspace == io::kLinearRec709);
+}
+}  // namespace
+
+double write_render_outputs(const RenderResult& r, const OutputSettings& o,
+                            const std::vector<io::ImageAttribute>& metadata) {
+    const io::ImageLook look = display_look(r, o);
+    write_outputs(r, needs_linear_rec709(o) ? render_rgb(r, io::kLinearRec709) : std::vector<float>{}, look, o,
+                  metadata);
+    return look.exposure_stops;
+}
+
+double write_render_outputs(RenderResult&& r, const OutputSettings& o,
+                            const std::vector<io::ImageAttribute>& metadata) {
+    // In place only when linear Rec.709 is the one colour space written (an ACEScg EXR with a
+    // PNG needs both conversions of the XYZ).
+    if (!needs_linear_rec709(o) || (!o.exr.empty() && o.colorspace != io::kLinearRec709))
+        return write_render_outputs(std::as_const(r), o, metadata);
+    const io::ImageLook look = display_look(r, o);  // meters the XYZ: before it is converted
+    // The XYZ plane becomes the linear Rec.709 one: no second 3-float plane, whose fresh pages
+    // would cost as much as converting it (25 MB at 1080p).
+    std::vector<float> lin = std::move(r.xyz);
+    r.xyz.clear();
+    in_pixel_blocks(lin.size(), [&](size_t first, size_t n) {
+        io::ocio_convert(std::span<float>(lin).subspan(first, n), io::kXYZ_D65, io::kLinearRec709);
+    });
+    write_outputs(r, lin, look, o, metadata);
+    return look.exposure_stops;
 }
 
 double render_memory_bytes(int width, int height, const RenderSettings& rs, size_t spectral_nodes, bool gathered) {

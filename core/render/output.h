@@ -69,10 +69,14 @@ double auto_exposure_stops(const RenderResult& r);
 /// The look of the PNG of `r` (its exposure, auto-metered when asked, and gamut compression).
 io::ImageLook display_look(const RenderResult& r, const OutputSettings& o);
 
-/// Writes the requested files — the PNG on its own thread while OpenEXR compresses the EXR on
-/// every core; returns the PNG exposure used.
+/// Writes the requested files — the PNG's pixels on every core, then its zlib stream on its own
+/// thread while OpenEXR converts and compresses the EXR on the others; returns the PNG exposure
+/// used.
 double write_render_outputs(const RenderResult& r, const OutputSettings& o,
                             const std::vector<io::ImageAttribute>& metadata);
+/// The same files from a result that is not needed afterwards: its XYZ plane is converted in
+/// place (r.xyz is left empty) when linear Rec.709 is the only colour space written.
+double write_render_outputs(RenderResult&& r, const OutputSettings& o, const std::vector<io::ImageAttribute>& metadata);
 
 /// The memory a render needs at its peak, in bytes: the result (XYZ, the AOV planes, the
 /// spectral channels), the EXR image built from it and the colour-converted copies for EXR and

@@ -252,7 +252,8 @@ int run_render(const RenderOptions& o) {
         auto meta = render::render_metadata(s, r);
         meta.push_back({"plateau:settings_hash", render::settings_hash(s, "")});
         if (built.drainage) meta.push_back({"plateau:drainage", drainage_summary(built)});
-        const double exposure = render::write_render_outputs(r, s.output, meta);
+        // The colour plane is converted in place: r keeps its size, scheme and timings.
+        const double exposure = render::write_render_outputs(std::move(r), s.output, meta);
         out_dir.keep();
         const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
         std::printf("rendered %s: %s, %dx%d, %d spp, scheme %s (%zu nodes), polarisation %s\n", s.name.c_str(),

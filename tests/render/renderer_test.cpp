@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <utility>
 
 #include "colour/colorimetry.h"
 #include "common/error.h"
@@ -459,6 +460,45 @@ TEST(RenderOutput, WritesThroughATemporaryFileAndLeavesNothingOnFailure) {
     o.png.clear(), o.ocio.clear();
     EXPECT_THROW(write_render_outputs(r, o, {}), Error);
     EXPECT_FALSE(fs::exists(dir / "missing"));
+}
+
+TEST(RenderOutput, ConsumingTheResultWritesTheSameFilesAsKeepingIt) {
+    // write_render_outputs(RenderResult&&) converts the XYZ plane in place; the files must be
+    // those of the copying overload, pixel for pixel, in both EXR colour spaces.
+    Planes planes;
+    planes.z = {0, -1};
+    RayTracer tracer(&planes, nullptr);
+    HalfSky sky;
+    FilmScene scene{&tracer, &sky, [](int f, const V3d& p) { return 250.0 + 40.0 * f + 30.0 * p.x; }};
+    auto s = spectral::make_scheme("uniform5", {});
+    RenderSettings rs;
+    rs.aovs = {"thickness_nm", "hits"};
+    const auto r = render_image(looking_down_z(0, 24, 16), scene, *s, rs);
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("plateau_render_move_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    for (const char* colorspace : {"lin_rec709", "ACEScg"}) {
+        const auto files = [&](const char* name) {
+            OutputSettings o;
+            o.colorspace = colorspace;
+            o.exr = (dir / (std::string(name) + ".exr")).string();
+            o.png = (dir / (std::string(name) + ".png")).string();
+            return o;
+        };
+        const OutputSettings kept = files("kept"), moved = files("moved");
+        const double e1 = write_render_outputs(r, kept, {});
+        RenderResult consumed = r;
+        const double e2 = write_render_outputs(std::move(consumed), moved, {});
+        EXPECT_EQ(e1, e2);
+        // In place only when linear Rec.709 is the one colour space written.
+        EXPECT_EQ(consumed.xyz.empty(), std::string(colorspace) == "lin_rec709") << colorspace;
+        for (const auto& [a, b] : {std::pair{kept.exr, moved.exr}, std::pair{kept.png, moved.png}}) {
+            const auto ia = io::read_image(a), ib = io::read_image(b);
+            ASSERT_EQ(ia.channels, ib.channels) << a;
+            EXPECT_EQ(ia.pixels, ib.pixels) << colorspace << " " << a;
+        }
+    }
+    fs::remove_all(dir);
 }
 
 TEST(RenderOutput, DefaultPrecisionStoresColourAndNormalsHalfThicknessDepthAndSpectraFloat) {
