@@ -250,15 +250,14 @@ double render_memory_bytes(int width, int height, const RenderSettings& rs, size
     // The renderer keeps all seven AOV planes while rendering when any is asked for.
     const double channels = 3.0 + (any_aov ? 7.0 : 0.0) + (rs.spectral ? double(spectral_nodes) : 0.0);
     const double pixels = double(width) * double(height);
-    // The anti-aliasing's per-pixel decisions (display Lab and spread, 16 bytes) and, when the
-    // first pass has several samples, its sums kept for the second pass (40 bytes).
+    // The anti-aliasing's per-pixel decisions (display Lab, 12 bytes) and, when the first pass
+    // has several samples, their spread and the sums kept for the second pass (4 + 40 bytes).
     const bool adaptive = rs.adaptive_spp > rs.samples_per_pixel;
-    double aa = adaptive ? 16.0 + (rs.samples_per_pixel > 1 ? 40.0 : 0.0) : 0.0;
-    // Pooling: each pixel's first sample and count (8 bytes), and the refined pixels' samples
-    // (20 bytes and the spectrum each), counted for a fifth of the pixels refined (the presets
-    // refine 4–8 %).
+    double aa = adaptive ? 12.0 + (rs.samples_per_pixel > 1 ? 44.0 : 0.0) : 0.0;
+    // Pooling: each refined pixel's entry in its tile's list (12 bytes) and its samples (20 bytes
+    // and the spectrum each), counted for a fifth of the pixels refined (the presets refine 4–8 %).
     if (adaptive && rs.samples_per_pixel == 1 && rs.adaptive_pool)
-        aa += 8.0 + 0.2 * rs.adaptive_spp * (20.0 + (rs.spectral ? 4.0 * double(spectral_nodes) : 0.0));
+        aa += 0.2 * (12.0 + rs.adaptive_spp * (20.0 + (rs.spectral ? 4.0 * double(spectral_nodes) : 0.0)));
     // Result + EXR image (+ the gather buffer), then RGB for the EXR, RGB and bytes for the PNG.
     return pixels * (sizeof(float) * (channels * (gathered ? 3.0 : 2.0) + 3.0 + 3.0 + 1.0) + aa);
 }

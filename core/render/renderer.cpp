@@ -55,10 +55,17 @@ struct PooledSample {
     float xyz[3];
 };
 
-/// Refined pixels' samples, one pixel's after another, and their spectra (N per sample).
+/// A refined pixel of a tile and its samples [first, first + count) in the tile's pool.
+struct RefinedPixel {
+    std::uint32_t pixel, first, count;
+};
+
+/// Refined pixels' samples, one pixel's after another, and their spectra (N per sample); for a
+/// tile, its refined pixels in pixel order.
 struct SamplePool {
     std::vector<PooledSample> samples;
     std::vector<float> spectra;
+    std::vector<RefinedPixel> pixels;
 };
 
 struct Scratch {
@@ -71,6 +78,8 @@ struct Scratch {
     std::vector<spectral::LightMix> reflected;
     double first_thickness_nm = 0;  // of hits.front(), for the thickness AOV
     Counters counters, uncounted;   // this thread's rays and hits; `uncounted` for other ranks' pixels
+    // Pass 2: the pixels of the tile at hand that are refined.
+    std::vector<size_t> to_refine;
     // Pooling: where sample_pixel keeps each sample (indexed by sample number), and its spectrum.
     PooledSample* record = nullptr;
     float* record_spectra = nullptr;
@@ -232,8 +241,6 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
         float spread = 0;  // largest lab_distance (display_lab) of a sample from the first sample
     };
     // What pass 2 decides from, per pixel: the first pass's display_lab mean and spread.
-    // Trivial, so the per-pixel arrays below are not cleared on one thread before the passes:
-    // their pages are first touched in parallel by pass 1, which writes every own pixel.
     struct Decision {
         float lab[3];
         float spread;
@@ -339,13 +346,21 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     };
     // Pass 1 stores a centre-first pixel at once (a refined one starts afresh); a pixel whose
     // first pass has several samples keeps its sums for pass 2 to add to.
-    const std::unique_ptr<Decision[]> decisions(adaptive ? new Decision[npix] : nullptr);
+    // Every own pixel's Decision, as a Lab plane and, when the first pass has several samples, a
+    // spread plane (one centre sample has no spread: it is 0). Not cleared before the passes:
+    // their pages are first touched in parallel by pass 1, which writes every own pixel. Fresh
+    // pages are the dearest memory of a render (a fault and a clear each), so nothing is kept per
+    // pixel that pass 2 does not read.
+    const std::unique_ptr<float[]> first_lab(adaptive ? new float[3 * npix] : nullptr);
+    const std::unique_ptr<float[]> first_spread(adaptive && !centre_first ? new float[npix] : nullptr);
+    const auto keep_decision = [&](size_t p, const Decision& d) {
+        for (int c = 0; c < 3; ++c) first_lab[3 * p + size_t(c)] = d.lab[c];
+        if (first_spread) first_spread[p] = d.spread;
+    };
     std::vector<Acc> kept(adaptive && !centre_first ? npix : 0);
     std::atomic<long long> refined{0}, refined_to_max{0};
+    // Per own tile: its refined pixels and their samples.
     std::vector<SamplePool> tile_pool(pooled ? size_t(ntiles) : 0);
-    // Per own pixel: its refined samples in its tile's pool (pass 1 sets the count to 0).
-    const std::unique_ptr<std::uint32_t[]> first_of(pooled ? new std::uint32_t[npix] : nullptr),
-        count_of(pooled ? new std::uint32_t[npix] : nullptr);
     const auto pass1 = [&](const tbb::blocked_range<long>& range) {
         Scratch& s = scratch.local();
         if (!s.stack) s.stack = stack->clone();
@@ -355,8 +370,7 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                 Acc acc;
                 float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;
                 sample_pixel(s, p, 0, n0, acc, spec, true, s.counters, centre_first, adaptive);
-                if (adaptive) decisions[p] = decision_of(acc);
-                if (pooled) count_of[p] = 0;
+                if (adaptive) keep_decision(p, decision_of(acc));
                 if (adaptive && !centre_first)
                     kept[p] = acc;
                 else
@@ -368,7 +382,12 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     const auto rendered_here = [&](size_t p) { return grid.owner(grid.tile_of(p), rs.tile_ranks) == rs.tile_rank; };
     // A pixel's first-pass decision values (re-traced when another rank renders it).
     const auto first_pass_of = [&](Scratch& s, size_t q) {
-        if (rendered_here(q)) return decisions[q];
+        if (rendered_here(q)) {
+            Decision d;
+            for (int c = 0; c < 3; ++c) d.lab[c] = first_lab[3 * q + size_t(c)];
+            d.spread = first_spread ? first_spread[q] : 0.0f;
+            return d;
+        }
         Acc a;
         sample_pixel(s, q, 0, n0, a, nullptr, false, s.uncounted, centre_first, true);
         return decision_of(a);
@@ -442,26 +461,37 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
         if (!s.stack) s.stack = stack->clone();
         for (long tile = range.begin(); tile != range.end(); ++tile) {
             if (grid.owner(tile, rs.tile_ranks) != rs.tile_rank) continue;
+            // The tile's decisions first (they read only first-pass values), so that its pool
+            // is allocated once, at its final size: no growing vectors copied into fresh pages.
+            s.to_refine.clear();
             grid.for_each_pixel(tile, [&](size_t p) {
+                if (needs_refinement(s, p))
+                    s.to_refine.push_back(p);
+                else if (!centre_first)
+                    store(p, kept[p], rs.spectral ? res.spectral.data() + p * N : nullptr);
+            });
+            if (pooled && !s.to_refine.empty()) {
+                SamplePool& pool = tile_pool[size_t(tile)];
+                pool.samples.reserve(s.to_refine.size() * size_t(rs.adaptive_spp));
+                if (rs.spectral) pool.spectra.reserve(pool.samples.capacity() * N);
+                pool.pixels.reserve(s.to_refine.size());
+            }
+            for (const size_t p : s.to_refine) {
                 float* spec = rs.spectral ? res.spectral.data() + p * N : nullptr;
-                if (!needs_refinement(s, p)) {
-                    if (!centre_first) store(p, kept[p], spec);
-                    return;
-                }
                 Acc acc = centre_first ? Acc{} : kept[p];
                 bool to_max;
                 if (pooled) {
                     SamplePool& pool = tile_pool[size_t(tile)];
-                    first_of[p] = std::uint32_t(pool.samples.size());
+                    const auto first = std::uint32_t(pool.samples.size());
                     to_max = refine_into_pool(s, pool, p, acc, spec, s.counters);
-                    count_of[p] = std::uint32_t(acc.w);
+                    pool.pixels.push_back({std::uint32_t(p), first, std::uint32_t(acc.w)});
                 } else {
                     to_max = refine_pixel(s, p, acc, spec, s.counters);
                 }
                 if (to_max) refined_to_max.fetch_add(1, std::memory_order_relaxed);
                 refined.fetch_add(1, std::memory_order_relaxed);
                 store(p, acc, spec);  // the pixel's own estimate (pass 3 replaces it when pooling)
-            });
+            }
             progress.advance();
         }
     };
@@ -499,8 +529,13 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             };
             const int x0 = std::max(0, tx - reach), x1 = std::min(res.width, tx_end + reach);
             const int y0 = std::max(0, ty - reach), y1 = std::min(res.height, ty_end + reach);
+            // The own tiles overlapping [x0, x1) × [y0, y1), whose refined pixels the window takes.
+            const int wtx0 = x0 / kRenderTile, wtx1 = (x1 - 1) / kRenderTile;
+            const int wty0 = y0 / kRenderTile, wty1 = (y1 - 1) / kRenderTile;
             bool any = false;
-            for_each_block_pixel([&](size_t p) { any = any || count_of[p] != 0; });
+            for (int ty2 = ty / kRenderTile; ty2 * kRenderTile < ty_end; ++ty2)
+                for (int tx2 = tx / kRenderTile; tx2 * kRenderTile < tx_end; ++tx2)
+                    any = any || !tile_pool[size_t(ty2) * size_t(grid.tiles_x) + size_t(tx2)].pixels.empty();
             if (!any) {
                 for (int t = 0; t < block_tiles; ++t) progress.advance();
                 continue;
@@ -511,16 +546,26 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
             // pure functions of the seed, the pixel and the sample number).
             s.halo.samples.clear(), s.halo.spectra.clear();
             std::vector<std::pair<size_t, std::uint32_t>> halo_at;  // window index, first halo sample
-            for (int y = y0; y < y1; ++y)
+            for (int wty = wty0; wty <= wty1; ++wty)
+                for (int wtx = wtx0; wtx <= wtx1; ++wtx) {
+                    const long t = long(wty) * grid.tiles_x + wtx;
+                    if (grid.owner(t, rs.tile_ranks) != rs.tile_rank) continue;
+                    const SamplePool& tp = tile_pool[size_t(t)];
+                    for (const RefinedPixel& rp : tp.pixels) {
+                        const int x = int(rp.pixel % std::uint32_t(res.width)),
+                                  y = int(rp.pixel / std::uint32_t(res.width));
+                        if (x < x0 || x >= x1 || y < y0 || y >= y1) continue;
+                        window[size_t(y - y0) * size_t(ww) + size_t(x - x0)] = {
+                            tp.samples.data() + rp.first,
+                            rs.spectral ? tp.spectra.data() + size_t(rp.first) * N : nullptr, rp.count};
+                    }
+                }
+            for (int y = y0; rs.tile_ranks > 1 && y < y1; ++y)
                 for (int x = x0; x < x1; ++x) {
                     const size_t q = size_t(y) * size_t(res.width) + size_t(x),
                                  wi = size_t(y - y0) * size_t(ww) + size_t(x - x0);
-                    if (rendered_here(q)) {
-                        if (!count_of[q]) continue;
-                        const SamplePool& tp = tile_pool[size_t(grid.tile_of(q))];
-                        window[wi] = {tp.samples.data() + first_of[q],
-                                      rs.spectral ? tp.spectra.data() + size_t(first_of[q]) * N : nullptr, count_of[q]};
-                    } else if (needs_refinement(s, q)) {
+                    if (rendered_here(q)) continue;
+                    if (needs_refinement(s, q)) {
                         const size_t first = s.halo.samples.size();
                         if (rs.spectral) s.halo_sum.assign(N, 0.0f);
                         Acc acc;
@@ -594,8 +639,8 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                     }
                 }
             for_each_block_pixel([&](size_t p) {
-                if (!count_of[p]) return;
                 const int x = int(p % size_t(res.width)), y = int(p / size_t(res.width));
+                if (!window[size_t(y - y0) * size_t(ww) + size_t(x - x0)].count) return;
                 const size_t li = size_t(y - ty) * bw + size_t(x - tx);
                 const double den = acc_w[li];
                 // A filter with negative lobes can cancel the weights: keep the own estimate then.
