@@ -17,6 +17,7 @@
 
 #include <array>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,9 +49,24 @@ public:
     const std::string& name() const { return m_name; }
     /// One line saying what it is.
     const std::string& description() const { return m_description; }
-    const std::vector<FilmInfo>& films() const { return m_films; }
-    /// Regions indexed by id; regions()[0] is the outside.
-    const std::vector<RegionInfo>& regions() const { return m_regions; }
+    /// The films, with their areas (measured on first use where that takes a while: the
+    /// 120cell's 720 films take 50 ms of quadrature on one core).
+    const std::vector<FilmInfo>& films() const {
+        ensure_measured();
+        return m_films;
+    }
+    /// Regions indexed by id; regions()[0] is the outside. Their volumes are measured on first
+    /// use, like the films' areas.
+    const std::vector<RegionInfo>& regions() const {
+        ensure_measured();
+        return m_regions;
+    }
+    /// The number of films, and a film's two regions (front, back): what a renderer needs,
+    /// without measuring areas and volumes.
+    size_t film_count() const { return m_films.size(); }
+    std::pair<int, int> film_regions(int film) const {
+        return {m_films[size_t(film)].region_front, m_films[size_t(film)].region_back};
+    }
     const std::vector<Border>& borders() const { return m_borders; }
     /// Vertices where four borders meet.
     const std::vector<Junction>& junctions() const { return m_junctions; }
@@ -59,8 +75,9 @@ public:
     /// The local → world map in effect.
     const Similarity& placement() const { return m_placement; }
     int bounded_region_count() const { return static_cast<int>(m_regions.size()) - 1; }
-    /// The bubble a film belongs to for gravity and thickness purposes: its front region.
-    const RegionInfo& film_bubble(int film) const { return m_regions[m_films[film].region_front]; }
+    /// The bounds of the bubble a film belongs to for gravity and thickness purposes: its front
+    /// region's.
+    const Box3& film_bubble_bounds(int film) const { return m_regions[m_films[film].region_front].bounds; }
 
     /// Triangles for export and viewing, vertices per film. Analytic clusters: vertices lie on
     /// the exact surfaces and the flat-triangle error shrinks as resolution⁻²; meshes return
@@ -72,17 +89,28 @@ public:
 
 protected:
     Cluster() = default;
+    /// Fills in what films() and regions() measure on first use (FilmInfo::area,
+    /// RegionInfo::volume); called once, by the first of them. Clusters that measure as they are
+    /// built leave it empty.
+    virtual void measure() const {}
     /// Region and cluster bounds from the film bounds; layers by films crossed from region 0
     /// when `layers_by_adjacency`.
     void finish_regions(const std::vector<Box3>& film_world_bounds, bool layers_by_adjacency);
 
     std::string m_name, m_description;
-    std::vector<FilmInfo> m_films;
-    std::vector<RegionInfo> m_regions;
+    // Mutable for measure() only: areas and volumes filled in on first use.
+    mutable std::vector<FilmInfo> m_films;
+    mutable std::vector<RegionInfo> m_regions;
     std::vector<Border> m_borders;
     std::vector<Junction> m_junctions;
     Box3 m_bounds;
     Similarity m_placement;
+
+private:
+    void ensure_measured() const {
+        std::call_once(m_measured, [this] { measure(); });
+    }
+    mutable std::once_flag m_measured;
 };
 
 /// The surface a film lies on, in world coordinates.

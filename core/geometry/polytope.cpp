@@ -206,7 +206,7 @@ std::unique_ptr<PolytopeCluster> PolytopeCluster::build(Polytope p, const Polyto
     const Adjacency adjacency = cl->find_films();
     cl->find_junctions_and_borders(adjacency);
     cl->build_film_surfaces();
-    cl->place_and_measure_volumes();
+    cl->place();
     cl->measure_borders();
     cl->m_name = polytope_name(p);
     cl->m_description = polytope_description(p, static_cast<int>(c0.size()) - 1, pole, o);
@@ -390,17 +390,19 @@ void PolytopeCluster::build_film_surfaces() {
     }
 }
 
-void PolytopeCluster::place_and_measure_volumes() {
-    // Placement, world data.
+void PolytopeCluster::place() {
     Box3 local;
     for (const auto& lf : m_local) local.extendBy(lf.bounds);
     m_placement = resolve_placement(m_options.placement, local);
     finish_analytic(false);
+}
+
+void PolytopeCluster::measure() const {
     const double s3 = std::pow(m_placement.scale, 3);
     const size_t n = m_regions.size();
     std::vector<double> v(n, 0.0);
     // The films' integrals in parallel (the 120cell's 720 take 50 ms on one core), summed into
-    // the regions in film order.
+    // the regions in film order. Not while building: a render needs neither areas nor volumes.
     std::vector<FluxAndArea> fa(m_films.size());
     tbb::parallel_for(size_t(0), m_films.size(), [&](size_t f) { fa[f] = local_flux_and_area(int(f), 0, 16); });
     for (size_t f = 0; f < m_films.size(); ++f) {

@@ -86,8 +86,10 @@ private:
     void find_junctions_and_borders(const Adjacency& adjacency);
     /// Each film's sphere or plane, its face polygon, its edge constraints and its exact box.
     void build_film_surfaces();
-    /// Placement in the world, the world data, and the bubbles' volumes.
-    void place_and_measure_volumes();
+    /// Placement in the world and the world data.
+    void place();
+    /// The films' areas and the bubbles' volumes (Cluster::measure: on first use).
+    void measure() const override;
     /// Sector angles and lengths of the borders; junction positions in the world.
     void measure_borders();
     /// ∫ p·n dA over a film in local coordinates (n front → back); ∫ dA (its area) when `area`.

@@ -13,7 +13,7 @@ using Imath::V3d;
 class ClusterFilms final : public AnalyticFilms {
 public:
     explicit ClusterFilms(const geometry::AnalyticCluster& c) : m_c(c) {}
-    size_t count() const override { return m_c.films().size(); }
+    size_t count() const override { return m_c.film_count(); }
     Imath::Box3d bounds(size_t film) const override { return m_c.film_bounds(int(film)); }
     int intersect(size_t film, const V3d& o, const V3d& d, double tmin, double tmax, SurfaceHit out[2]) const override {
         return intersect(film, geometry::PreparedRay(geometry::Ray{o, d}), tmin, tmax, out);

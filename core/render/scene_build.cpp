@@ -149,17 +149,17 @@ BuiltScene build_scene(const SceneSettings& s, const AnimationFrame& af) {
     // Films by their pair of cells (stable under rotation) → frame-0 film.
     const auto* pf = dynamic_cast<const geometry::PolytopeCluster*>(b.cluster.get());
     const auto* p0 = dynamic_cast<const geometry::PolytopeCluster*>(ref.cluster.get());
-    const size_t nf = b.cluster->films().size();
+    const size_t nf = b.cluster->film_count();
     b.reference_film.resize(nf);
     b.film_frames.resize(nf);
     if (pf && p0) {
         std::map<std::pair<int, int>, int> by_cells;
         const auto key = [](const geometry::PolytopeCluster& c, int film) {
-            const auto& f = c.films()[size_t(film)];
-            const int a = c.region_cells()[size_t(f.region_front)], d = c.region_cells()[size_t(f.region_back)];
+            const auto [front, back] = c.film_regions(film);
+            const int a = c.region_cells()[size_t(front)], d = c.region_cells()[size_t(back)];
             return std::pair{std::min(a, d), std::max(a, d)};
         };
-        for (size_t f = 0; f < ref.cluster->films().size(); ++f) by_cells[key(*p0, int(f))] = int(f);
+        for (size_t f = 0; f < ref.cluster->film_count(); ++f) by_cells[key(*p0, int(f))] = int(f);
         for (size_t f = 0; f < nf; ++f) {
             const auto it = by_cells.find(key(*pf, int(f)));
             PLATEAU_CHECK(it != by_cells.end());
@@ -177,7 +177,7 @@ BuiltScene build_scene(const SceneSettings& s, const AnimationFrame& af) {
         };
     } else {
         // Rigid clusters (meshes, analytic bubbles) do not swirl; only the drift moves.
-        PLATEAU_CHECK(nf == ref.cluster->films().size());
+        PLATEAU_CHECK(nf == ref.cluster->film_count());
         for (size_t f = 0; f < nf; ++f) b.reference_film[f] = int(f);
         b.film_frames = ref.film_frames;
         const V3d shift = s.thickness.up * (af.drift_per_frame * af.frame);
@@ -196,8 +196,8 @@ BuiltScene build_scene(const SceneSettings& s) {
     BuiltScene b;
     b.cluster = geometry::make_cluster(s.cluster.spec, cluster_options(s.cluster));
     finish_scene(s, b);
-    for (size_t f = 0; f < b.cluster->films().size(); ++f)
-        b.film_frames.push_back(thickness::bubble_frame(b.cluster->film_bubble(int(f)).bounds, s.thickness.up));
+    for (size_t f = 0; f < b.cluster->film_count(); ++f)
+        b.film_frames.push_back(thickness::bubble_frame(b.cluster->film_bubble_bounds(int(f)), s.thickness.up));
     if (s.thickness.model == thickness::ThicknessModel::Drainage) {
         const auto t0 = std::chrono::steady_clock::now();
         b.drainage = thickness::make_drainage_field(*b.cluster, s.thickness);

@@ -52,7 +52,7 @@ ThicknessMesh tessellate_with_thickness(const geometry::Cluster& cluster, int re
     const auto& films = cluster.films();
     std::vector<thickness::BubbleFrame> frames(films.size());
     for (size_t f = 0; f < films.size(); ++f)
-        frames[f] = thickness::bubble_frame(cluster.film_bubble(static_cast<int>(f)).bounds, field.params().up);
+        frames[f] = thickness::bubble_frame(cluster.film_bubble_bounds(static_cast<int>(f)), field.params().up);
     return tessellate_with_thickness(cluster, resolution, [&](int film, const geometry::Vec3& p) {
         return field.thickness_nm(film, p, frames[static_cast<size_t>(film)]);
     });

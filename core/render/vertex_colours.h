@@ -9,7 +9,7 @@
 //   ΔE00_s = CIEDE2000(Lab(XYZ_full), Lab(XYZ_s)), Lab against the white of the reference
 //            integration (as `plateau chart` does: D65/2° gives 0.950422674, 1, 1.088610369).
 // Thickness is the scene's thickness field at p, in the frame of the film's bubble
-// (film_bubble(film).bounds), exactly as the renderer evaluates it at a ray hit.
+// (film_bubble_bounds(film)), exactly as the renderer evaluates it at a ray hit.
 #pragma once
 
 #include <Imath/ImathVec.h>

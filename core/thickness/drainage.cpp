@@ -673,8 +673,7 @@ std::unique_ptr<DrainageField> make_drainage_field(const geometry::Cluster& c, c
     std::vector<double> initial(mesh.positions.size(), p.drainage.initial_nm);
     if (p.drainage.initial == DrainageParams::Initial::Noise) {
         std::vector<BubbleFrame> frames;
-        for (size_t f = 0; f < c.films().size(); ++f)
-            frames.push_back(bubble_frame(c.film_bubble(int(f)).bounds, p.up));
+        for (size_t f = 0; f < c.film_count(); ++f) frames.push_back(bubble_frame(c.film_bubble_bounds(int(f)), p.up));
         for (size_t v = 0; v < mesh.positions.size(); ++v) {
             const int f = mesh.vertex_film[v];
             initial[v] = field.thickness_nm(f, mesh.positions[v], frames[size_t(f)]);

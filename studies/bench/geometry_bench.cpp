@@ -34,6 +34,17 @@ std::vector<Ray> random_rays(size_t n) {
     return rays;
 }
 
+/// Rays from one point, as a camera's are: from the 120cell preset's camera position towards
+/// random points of the unit box.
+std::vector<Ray> camera_rays(size_t n) {
+    std::mt19937_64 rng(2);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const Vec3 o{2.3, 0.9, 3.3};
+    std::vector<Ray> rays;
+    while (rays.size() < n) rays.push_back({o, (0.8 * Vec3(u(rng), u(rng), u(rng)) - o).normalized()});
+    return rays;
+}
+
 void BM_BuildCluster(benchmark::State& state, const char* name) {
     for (auto _ : state) benchmark::DoNotOptimize(make_cluster(name));
 }
@@ -50,6 +61,23 @@ void BM_AllHits(benchmark::State& state, const char* name) {
     const auto c = make_cluster(name);
     const render::ClusterTracer tracer(*c);
     const auto rays = random_rays(4096);
+    std::vector<render::SurfaceHit> hits;
+    size_t i = 0, total = 0;
+    for (auto _ : state) {
+        const Ray& r = rays[i++ & 4095];
+        tracer.all_hits(r.origin, r.direction, 0, 1e30, hits);
+        total += hits.size();
+        benchmark::DoNotOptimize(hits.data());
+    }
+    state.counters["hits_per_ray"] =
+        benchmark::Counter(static_cast<double>(total) / static_cast<double>(state.iterations()));
+}
+
+/// BM_AllHits for rays from one point (what a render traces).
+void BM_CameraRayHits(benchmark::State& state, const char* name) {
+    const auto c = make_cluster(name);
+    const render::ClusterTracer tracer(*c);
+    const auto rays = camera_rays(4096);
     std::vector<render::SurfaceHit> hits;
     size_t i = 0, total = 0;
     for (auto _ : state) {
@@ -112,6 +140,8 @@ BENCHMARK_CAPTURE(BM_AllHits, 120cell, "120cell");
 BENCHMARK_CAPTURE(BM_AllHits, hypercube, "8cell");
 BENCHMARK_CAPTURE(BM_AllHits, double_bubble, "double-bubble:0.5");
 BENCHMARK_CAPTURE(BM_AllHits, evolver, PLATEAU_DATA_DIR "/evolver/double_bubble_equal.off");
+BENCHMARK_CAPTURE(BM_CameraRayHits, 120cell, "120cell");
+BENCHMARK_CAPTURE(BM_CameraRayHits, hypercube, "8cell");
 BENCHMARK_CAPTURE(BM_FirstHit, 120cell, "120cell");
 BENCHMARK_CAPTURE(BM_FirstHit, evolver, PLATEAU_DATA_DIR "/evolver/double_bubble_equal.off");
 BENCHMARK(BM_IntersectOneFilm);

@@ -71,7 +71,7 @@ int run_export(const ExportOptions& o) {
     std::vector<double> th(mesh.positions.size());
     std::vector<thickness::BubbleFrame> frames(c->films().size());
     for (size_t f = 0; f < frames.size(); ++f)
-        frames[f] = thickness::bubble_frame(c->film_bubble(static_cast<int>(f)).bounds, field.params().up);
+        frames[f] = thickness::bubble_frame(c->film_bubble_bounds(static_cast<int>(f)), field.params().up);
     for (size_t v = 0; v < th.size(); ++v)
         th[v] = field.thickness_nm(mesh.vertex_film[v], mesh.positions[v], frames[mesh.vertex_film[v]]);
 

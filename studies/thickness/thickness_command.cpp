@@ -101,7 +101,7 @@ int run_thickness(const ThicknessOptions& o) {
 
     std::vector<thickness::BubbleFrame> frames(c->films().size());
     for (size_t f = 0; f < frames.size(); ++f)
-        frames[f] = thickness::bubble_frame(c->film_bubble(static_cast<int>(f)).bounds, field.params().up);
+        frames[f] = thickness::bubble_frame(c->film_bubble_bounds(static_cast<int>(f)), field.params().up);
 
     const render::ClusterTracer tracer(*c);
     for (double time_s : times) {

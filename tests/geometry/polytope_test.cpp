@@ -7,6 +7,8 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <thread>
+#include <vector>
 
 #include "common/error.h"
 #include "common/parse.h"
@@ -38,6 +40,34 @@ double max_border_angle_error_deg(const Cluster& c) {
 // The 600-cell (dual of the 120-cell) has 120 vertices, 720 edges, 1200 triangles, 600
 // tetrahedra (Coxeter, Regular Polytopes, Table I), i.e. the 120-cell cluster has 120 regions,
 // 720 films, 1200 Plateau borders and 600 four-fold vertices.
+TEST(Polytope, AreasAndVolumesAreTheSameWhicheverFirstUseMeasuresThem) {
+    // Areas and volumes are measured on the first call of films() or regions(); a render reads
+    // neither. Whichever call comes first, and from several threads at once, the numbers are
+    // those of one measurement.
+    const auto by_films = PolytopeCluster::build(Polytope::Cell8, {});
+    const auto& films = by_films->films();
+    const auto by_regions = PolytopeCluster::build(Polytope::Cell8, {});
+    EXPECT_EQ(by_regions->film_count(), films.size());
+    std::vector<std::thread> threads;
+    std::vector<double> volume_sums(4, 0.0);
+    for (size_t i = 0; i < volume_sums.size(); ++i)
+        threads.emplace_back([&, i] {
+            for (const auto& r : by_regions->regions())
+                if (r.id != 0) volume_sums[i] += r.volume;
+        });
+    for (auto& t : threads) t.join();
+    for (double v : volume_sums) EXPECT_EQ(v, volume_sums[0]);
+    for (size_t r = 1; r < by_films->regions().size(); ++r)
+        EXPECT_EQ(by_films->regions()[r].volume, by_regions->regions()[r].volume) << r;
+    for (size_t f = 0; f < films.size(); ++f) {
+        EXPECT_EQ(films[f].area, by_regions->films()[f].area) << f;
+        EXPECT_GT(films[f].area, 0) << f;
+        const auto [front, back] = by_regions->film_regions(int(f));
+        EXPECT_EQ(front, films[f].region_front);
+        EXPECT_EQ(back, films[f].region_back);
+    }
+}
+
 TEST(Polytope, Cell120CountsMatchThe600CellDual) {
     const auto c = PolytopeCluster::build(Polytope::Cell120);
     EXPECT_EQ(c->regions().size(), 120u);

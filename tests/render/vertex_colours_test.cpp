@@ -29,7 +29,7 @@ ThicknessMesh hypercube_mesh(int resolution = 3) {
 }  // namespace
 
 TEST(VertexColours, ThicknessIsTheFieldAtEveryVertexInItsBubblesFrame) {
-    // The renderer evaluates thickness_nm(film, p, bubble_frame(film_bubble(film).bounds, up))
+    // The renderer evaluates thickness_nm(film, p, bubble_frame(film_bubble_bounds(film), up))
     // at a hit (render/scene.cpp); the viewer must show the same value at a vertex.
     const auto c = geometry::make_cluster("hypercube");
     thickness::ThicknessParams p;
@@ -40,7 +40,7 @@ TEST(VertexColours, ThicknessIsTheFieldAtEveryVertexInItsBubblesFrame) {
     ASSERT_GT(tm.mesh.vertex_count(), 100u);
     for (size_t i = 0; i < tm.mesh.vertex_count(); i += 7) {
         const int film = tm.mesh.vertex_film[i];
-        const auto frame = thickness::bubble_frame(c->film_bubble(film).bounds, p.up);
+        const auto frame = thickness::bubble_frame(c->film_bubble_bounds(film), p.up);
         EXPECT_EQ(tm.thickness_nm[i], field.thickness_nm(film, tm.mesh.positions[i], frame));
         EXPECT_GE(tm.thickness_nm[i], field.min_nm());
         EXPECT_LE(tm.thickness_nm[i], field.max_nm());
