@@ -145,8 +145,13 @@ int AnalyticCluster::film_hits(int film, const PreparedRay& prepared, double tmi
     double ts[2];
     const int n = m_world_surface[film].intersect(prepared, tmin, tmax, ts);
     int k = 0;
-    for (int i = 0; i < n; ++i)
-        if (film_contains(film, ray.origin + ts[i] * ray.direction)) t[k++] = ts[i];
+    // Most candidate films' spheres are met twice and the far point is nowhere near the film:
+    // its box rejects it in six comparisons, before the transform and the constraints.
+    const Box3& box = m_hit_bounds[film];
+    for (int i = 0; i < n; ++i) {
+        const Vec3 p = ray.origin + ts[i] * ray.direction;
+        if (box.intersects(p) && film_contains(film, p)) t[k++] = ts[i];
+    }
     return k;
 }
 
@@ -213,6 +218,16 @@ void AnalyticCluster::finish_analytic(bool layers_by_adjacency) {
             b.min -= Vec3(pad, pad, pad);
             b.max += Vec3(pad, pad, pad);
         }
+    const double hit_pad = 1e3 * pad;
+    m_hit_bounds = exact;
+    for (auto& b : m_hit_bounds) {
+        if (b.isEmpty()) {
+            b.makeInfinite();
+            continue;
+        }
+        b.min -= Vec3(hit_pad, hit_pad, hit_pad);
+        b.max += Vec3(hit_pad, hit_pad, hit_pad);
+    }
 }
 
 }  // namespace plateau::geometry

@@ -198,6 +198,10 @@ private:
     Hit make_hit(int film, const Ray& ray, double t) const;
     std::vector<FilmSurface> m_world_surface;
     std::vector<Box3> m_world_bounds;
+    /// film_hits' first test of a point: the exact world box padded by 1e-6 of the cluster's
+    /// size (far more than the containment tolerance admits beyond the film), everything for
+    /// a film without one.
+    std::vector<Box3> m_hit_bounds;
     double m_inv_scale = 1;  ///< 1 / m_placement.scale, as finish_analytic() found it
 };
 
