@@ -84,6 +84,14 @@ BubbleFrame bubble_frame(const Imath::Box3d& b, const Vec3& up_in) {
     return f;
 }
 
+namespace {
+/// Film `id`'s own seed of the noise.
+std::uint64_t film_seed_of(std::uint64_t seed, int id) {
+    return splitmix64(seed ^ splitmix64(static_cast<std::uint64_t>(id) + 0x632BE59BD9B4E019ull));
+}
+constexpr int kSeedTable = 4096;
+}  // namespace
+
 ThicknessField::ThicknessField(const ThicknessParams& params) : m_p(params) {
     validate(m_p, "thickness field");
     m_p.up = m_p.up.normalized();
@@ -110,6 +118,8 @@ ThicknessField::ThicknessField(const ThicknessParams& params) : m_p(params) {
     }
     m_min = std::max(0.0, gmin - m_p.amplitude_nm);
     m_max = std::max(0.0, gmax + m_p.amplitude_nm);
+    m_film_seeds.resize(kSeedTable);
+    for (int id = 0; id < kSeedTable; ++id) m_film_seeds[size_t(id)] = film_seed_of(m_p.seed, id);
 }
 
 double ThicknessField::gravity_nm(double h) const {
@@ -119,8 +129,9 @@ double ThicknessField::gravity_nm(double h) const {
 }
 
 double ThicknessField::noise(int film_id, const Vec3& p, const BubbleFrame& frame) const {
-    const std::uint64_t film_seed =
-        splitmix64(m_p.seed ^ splitmix64(static_cast<std::uint64_t>(film_id) + 0x632BE59BD9B4E019ull));
+    const std::uint64_t film_seed = film_id >= 0 && film_id < int(m_film_seeds.size())
+                                        ? m_film_seeds[size_t(film_id)]
+                                        : film_seed_of(m_p.seed, film_id);
     const auto s0 = static_cast<std::uint32_t>(film_seed), s1 = static_cast<std::uint32_t>(film_seed >> 32);
     const Vec3 d = m_p.relative ? (p - frame.centre) / frame.half_height : p;
     const double f = m_p.frequency, fh = m_p.frequency / m_p.anisotropy;

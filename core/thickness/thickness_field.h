@@ -119,6 +119,9 @@ private:
     double m_norm = 1;
     double m_qa = 0, m_qb = 0, m_qc = 0;  ///< G(u) = qa u² + qb u + qc, u = (1 − h)/2
     double m_min = 0, m_max = 0;
+    /// film_seed(id) of the first ids (every film of clusters up to that size), worked out once:
+    /// two hash rounds per hit otherwise.
+    std::vector<std::uint64_t> m_film_seeds;
 };
 
 /// Parses "key=value,key=value,..." over `base`. Keys: base_nm, amplitude_nm, top_nm, bottom_nm,
