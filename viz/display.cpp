@@ -19,8 +19,14 @@ namespace plateau::viz {
 namespace {
 
 pid_t g_xvfb = -1;
+// One connection to our Xvfb for the life of the process (see start_xvfb).
+Display* g_keep = nullptr;
 
 void stop_xvfb() {
+    if (g_keep) {
+        XCloseDisplay(g_keep);
+        g_keep = nullptr;
+    }
     if (g_xvfb > 0) {
         ::kill(g_xvfb, SIGTERM);
         int status = 0;
@@ -51,8 +57,12 @@ void start_xvfb() {
             ::dup2(null, 2);
         }
         const std::string fd = std::to_string(fds[1]);
+        // -noreset: an X server regenerates itself when its last client disconnects, and a
+        // connection attempt during that is refused. Other programs connect to the first
+        // displays on their own (Open MPI's hwloc probes :0 to :9 for GPUs when mpirun starts):
+        // their short visits must not reset the server under VTK.
         ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1280x1024x24", "-nolisten", "tcp",
-                 static_cast<char*>(nullptr));
+                 "-noreset", static_cast<char*>(nullptr));
         ::_exit(127);
     }
     ::close(fds[1]);
@@ -80,7 +90,15 @@ void start_xvfb() {
     }
     g_xvfb = pid;
     std::atexit(stop_xvfb);
-    ::setenv("DISPLAY", (":" + number).c_str(), 1);
+    const std::string display = ":" + number;
+    ::setenv("DISPLAY", display.c_str(), 1);
+    // A client that stays connected: the server is never without one (belt and braces with
+    // -noreset), and a server that does not accept connections is an error here, not a crash in
+    // VTK, which does not check its own XOpenDisplay.
+    g_keep = XOpenDisplay(display.c_str());
+    if (!g_keep)
+        throw Error("cannot connect to the Xvfb that Plateau started (DISPLAY=" + display +
+                    "); run under 'xvfb-run -a' instead");
 }
 
 }  // namespace

@@ -61,7 +61,8 @@ plateau_libraries_test(chart_png FORBID OpenImageIO plateau_mpi embree REQUIRE v
 if(PLATEAU_WITH_MPI AND PLATEAU_MPIEXEC)
   plateau_libraries_test(render_under_mpirun FORBID vtk libX11 OpenImageIO REQUIRE libmpi
     LAUNCH ${PLATEAU_MPIEXEC} -np 1
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    # HWLOC_COMPONENTS=-gl: no X display probing by mpirun (tests/cli/mpi.cmake).
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;HWLOC_COMPONENTS=-gl"
     ARGS render --preset hypercube --size 320x180 --quiet --set output.png= --out .)
   # The slow unwinder under LeakSanitizer, as for the MPI tests (mpi.cmake).
   set_property(TEST libraries.render_under_mpirun APPEND PROPERTY ENVIRONMENT_MODIFICATION

@@ -5,7 +5,11 @@ if(NOT PLATEAU_WITH_MPI OR NOT PLATEAU_MPIEXEC)
   return()
 endif()
 find_program(PLATEAU_IDIFF idiff)
-set(_mpienv OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+# HWLOC_COMPONENTS=-gl: mpirun's hwloc would otherwise connect to the X displays :0 to :9 looking
+# for GPUs, among them the Xvfb of a figure test running beside it, and mpirun exits with "X
+# connection broken" when that Xvfb goes away in the middle.
+set(_mpienv OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+    HWLOC_COMPONENTS=-gl)
 set(_mpidir ${PLATEAU_CLI_WORK}/mpi)
 set(_args render --preset hypercube --size 200x112 --quiet --set output.png= --set render.threads=1
   --set "output.aovs=[\"thickness_nm\",\"hits\",\"depth\",\"film_id\",\"normal\"]")
