@@ -57,14 +57,15 @@ void BM_BuildTracer(benchmark::State& state, const char* name) {
     }
 }
 
-void BM_AllHits(benchmark::State& state, const char* name) {
+/// All hits along each of `rays` in turn (a power of two of them: the index is masked, no
+/// division in the timed loop), and the hits per ray.
+void all_hits_loop(benchmark::State& state, const char* name, const std::vector<Ray>& rays) {
     const auto c = make_cluster(name);
     const render::ClusterTracer tracer(*c);
-    const auto rays = random_rays(4096);
     std::vector<render::SurfaceHit> hits;
     size_t i = 0, total = 0;
     for (auto _ : state) {
-        const Ray& r = rays[i++ & 4095];
+        const Ray& r = rays[i++ & (rays.size() - 1)];
         tracer.all_hits(r.origin, r.direction, 0, 1e30, hits);
         total += hits.size();
         benchmark::DoNotOptimize(hits.data());
@@ -73,22 +74,10 @@ void BM_AllHits(benchmark::State& state, const char* name) {
         benchmark::Counter(static_cast<double>(total) / static_cast<double>(state.iterations()));
 }
 
+void BM_AllHits(benchmark::State& state, const char* name) { all_hits_loop(state, name, random_rays(4096)); }
+
 /// BM_AllHits for rays from one point (what a render traces).
-void BM_CameraRayHits(benchmark::State& state, const char* name) {
-    const auto c = make_cluster(name);
-    const render::ClusterTracer tracer(*c);
-    const auto rays = camera_rays(4096);
-    std::vector<render::SurfaceHit> hits;
-    size_t i = 0, total = 0;
-    for (auto _ : state) {
-        const Ray& r = rays[i++ & 4095];
-        tracer.all_hits(r.origin, r.direction, 0, 1e30, hits);
-        total += hits.size();
-        benchmark::DoNotOptimize(hits.data());
-    }
-    state.counters["hits_per_ray"] =
-        benchmark::Counter(static_cast<double>(total) / static_cast<double>(state.iterations()));
-}
+void BM_CameraRayHits(benchmark::State& state, const char* name) { all_hits_loop(state, name, camera_rays(4096)); }
 
 void BM_FirstHit(benchmark::State& state, const char* name) {
     const auto c = make_cluster(name);
