@@ -36,13 +36,17 @@ void in_pixel_blocks(size_t floats, F&& f) {
         f(first, std::min(kBlock, floats - first));
     });
 }
+/// XYZ (3 floats per pixel) to `colorspace` in place, through OCIO, on all cores.
+void xyz_to_colorspace(std::vector<float>& pixels, const std::string& colorspace) {
+    in_pixel_blocks(pixels.size(), [&](size_t first, size_t n) {
+        io::ocio_convert(std::span<float>(pixels).subspan(first, n), io::kXYZ_D65, colorspace);
+    });
+}
 }  // namespace
 
 std::vector<float> render_rgb(const RenderResult& r, const std::string& colorspace) {
     std::vector<float> rgb = r.xyz;
-    in_pixel_blocks(rgb.size(), [&](size_t first, size_t n) {
-        io::ocio_convert(std::span<float>(rgb).subspan(first, n), io::kXYZ_D65, colorspace);
-    });
+    xyz_to_colorspace(rgb, colorspace);
     return rgb;
 }
 
@@ -238,9 +242,7 @@ double write_render_outputs(RenderResult&& r, const OutputSettings& o,
     // would cost as much as converting it (25 MB at 1080p).
     std::vector<float> lin = std::move(r.xyz);
     r.xyz.clear();
-    in_pixel_blocks(lin.size(), [&](size_t first, size_t n) {
-        io::ocio_convert(std::span<float>(lin).subspan(first, n), io::kXYZ_D65, io::kLinearRec709);
-    });
+    xyz_to_colorspace(lin, io::kLinearRec709);
     write_outputs(r, lin, look, o, metadata);
     return look.exposure_stops;
 }
