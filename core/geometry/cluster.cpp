@@ -212,21 +212,17 @@ void AnalyticCluster::finish_analytic(bool layers_by_adjacency) {
     }
     finish_regions(exact, layers_by_adjacency);
     const double pad = 1e-9 * std::max(1.0, m_bounds.isEmpty() ? 1.0 : m_bounds.size().length());
+    // Embree's boxes, and film_hits' point test with a thousand times the pad.
+    const Vec3 p(pad, pad, pad), hit_p = 1e3 * p;
     m_world_bounds = exact;
-    for (auto& b : m_world_bounds)
-        if (!b.isEmpty()) {
-            b.min -= Vec3(pad, pad, pad);
-            b.max += Vec3(pad, pad, pad);
-        }
-    const double hit_pad = 1e3 * pad;
     m_hit_bounds = exact;
-    for (auto& b : m_hit_bounds) {
-        if (b.isEmpty()) {
-            b.makeInfinite();
+    for (size_t f = 0; f < n; ++f) {
+        if (exact[f].isEmpty()) {
+            m_hit_bounds[f].makeInfinite();
             continue;
         }
-        b.min -= Vec3(hit_pad, hit_pad, hit_pad);
-        b.max += Vec3(hit_pad, hit_pad, hit_pad);
+        m_world_bounds[f].min -= p, m_world_bounds[f].max += p;
+        m_hit_bounds[f].min -= hit_p, m_hit_bounds[f].max += hit_p;
     }
 }
 
