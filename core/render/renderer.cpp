@@ -6,7 +6,6 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -43,9 +42,10 @@ namespace {
 std::uint64_t mix64(std::uint64_t z) { return splitmix64(z); }
 
 // Per thread (Scratch), summed after the render: shared atomics cost a cache-line transfer
-// between cores on every ray.
+// between cores on every ray (and on every refined pixel).
 struct Counters {
     long long hits = 0, early = 0, rays = 0;
+    long long refined = 0, refined_to_max = 0;  // pixels refined, and those that went on to adaptive_spp
 };
 
 /// A refined pixel's sample kept for pooled reconstruction: its image-plane position and its
@@ -358,7 +358,6 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
         if (first_spread) first_spread[p] = d.spread;
     };
     std::vector<Acc> kept(adaptive && !centre_first ? npix : 0);
-    std::atomic<long long> refined{0}, refined_to_max{0};
     // Per own tile: its refined pixels and their samples.
     std::vector<SamplePool> tile_pool(pooled ? size_t(ntiles) : 0);
     const auto pass1 = [&](const tbb::blocked_range<long>& range) {
@@ -488,8 +487,8 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
                 } else {
                     to_max = refine_pixel(s, p, acc, spec, s.counters);
                 }
-                if (to_max) refined_to_max.fetch_add(1, std::memory_order_relaxed);
-                refined.fetch_add(1, std::memory_order_relaxed);
+                s.counters.refined_to_max += to_max;
+                ++s.counters.refined;
                 store(p, acc, spec);  // the pixel's own estimate (pass 3 replaces it when pooling)
             }
             progress.advance();
@@ -657,9 +656,9 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
     if (pooled) arena.execute([&] { tbb::parallel_for(tbb::blocked_range<long>(0, grid.block_count(), 1), pass3); });
     progress.finish();
     res.timings.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    res.timings.refined_pixels = refined.load();
-    res.timings.refined_to_max = refined_to_max.load();
     for (const Scratch& s : scratch) {
+        res.timings.refined_pixels += s.counters.refined;
+        res.timings.refined_to_max += s.counters.refined_to_max;
         res.timings.rays += s.counters.rays;
         res.timings.film_hits += s.counters.hits;
         res.timings.terminated_early += s.counters.early;

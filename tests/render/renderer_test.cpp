@@ -205,11 +205,13 @@ TEST(AntiAliasing, AdaptiveImageIsBitIdenticalForAnyTileSplit) {
         EXPECT_LT(a.timings.refined_pixels, long(cam.width) * cam.height);
         const TileGrid grid(cam.width, cam.height);
         const size_t n = a.spectral_lambda_nm.size();
+        long long refined = 0, refined_to_max = 0, rays = 0;  // summed over the ranks
         for (int rank = 0; rank < 3; ++rank) {
             RenderSettings part = whole;
             part.tile_rank = rank, part.tile_ranks = 3;
             part.threads = 1 + rank % 2;
             const auto b = render_image(cam, scene, *s, part);
+            refined += b.timings.refined_pixels, refined_to_max += b.timings.refined_to_max, rays += b.timings.rays;
             long checked = 0;
             for (long t = 0; t < grid.count(); ++t)
                 if (grid.owner(t, 3) == rank)
@@ -224,6 +226,11 @@ TEST(AntiAliasing, AdaptiveImageIsBitIdenticalForAnyTileSplit) {
                     });
             EXPECT_GT(checked, 0) << rank;
         }
+        // Each rank counts its own pixels' work (on its threads), so the counts add up to the
+        // whole image's.
+        EXPECT_EQ(refined, a.timings.refined_pixels);
+        EXPECT_EQ(refined_to_max, a.timings.refined_to_max);
+        EXPECT_EQ(rays, a.timings.rays);
     }
 }
 
