@@ -29,14 +29,16 @@ add_custom_command(OUTPUT ${_designed_cpp}
   DEPENDS ${_designed_jsons} ${PROJECT_SOURCE_DIR}/cmake/EmbedDesigned.cmake
   COMMENT "Embedding designed node sets from data/designed")
 
+# generated/common/version.h: the version and the sources' git describe, checked at every build
+# (cmake/GitDescribe.cmake rewrites the header only when the describe changes).
 find_package(Git QUIET)
-set(PLATEAU_GIT_DESCRIBE "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE PLATEAU_GIT_DESCRIBE
-    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
-configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.h @ONLY)
+set(_version_h ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.h)
+add_custom_target(plateau_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} "-DGIT_EXECUTABLE=${GIT_EXECUTABLE}"
+    -DPROJECT_VERSION=${PROJECT_VERSION} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/common/version.h.in -DOUT=${_version_h}
+    -P ${PROJECT_SOURCE_DIR}/cmake/GitDescribe.cmake
+  BYPRODUCTS ${_version_h}
+  COMMENT "Checking the sources' git describe for common/version.h")
 
 # libplateau_core.so: everything that needs no heavy library (docs/design.md §8.1). Image files
 # and colour management (OpenEXR, libpng, OCIO, OIIO) and ray tracing (Embree) are in modules,
@@ -107,6 +109,7 @@ add_library(plateau_core SHARED
   thickness/drainage.cpp
   ${_cie_cpp}
 )
+add_dependencies(plateau_core plateau_version)
 target_include_directories(plateau_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(plateau_core

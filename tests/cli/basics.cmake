@@ -2,6 +2,11 @@
 
 plateau_cli_test(help EXIT 0 STDOUT "film.*color.*chart" ARGS --help)
 plateau_cli_test(version EXIT 0 STDOUT "^plateau [0-9]+\\.[0-9]+\\.[0-9]+" ARGS --version)
+find_package(Git QUIET)
+add_test(NAME cli.version_names_the_sources_built COMMAND ${CMAKE_COMMAND} -DPLATEAU=$<TARGET_FILE:plateau>
+  "-DGIT=${GIT_EXECUTABLE}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/version_check.cmake)
+set_tests_properties(cli.version_names_the_sources_built PROPERTIES LABELS cli
+  SKIP_REGULAR_EXPRESSION "version: skipped")
 plateau_cli_test(unknown_subcommand EXIT 2 STDERR "unknown subcommand 'bogus'" ARGS bogus)
 plateau_cli_test(no_subcommand EXIT 2 STDERR "subcommand is required" ARGS)
 
