@@ -1,17 +1,11 @@
-# cmake -P helper: `plateau --version` names the sources it was built from — the same
-# `git describe --always --dirty --tags` as the source tree has now (a commit made, or a file
-# edited, since the last build shows up here until the next build). Prints "version: skipped"
+# cmake -P helper: `plateau --version` names the sources it was built from — the same git
+# describe as the source tree has now, by the build's own plateau_git_describe (a commit made,
+# or a file edited, since the last build shows up here until the next build). Prints "version: skipped"
 # (the test's SKIP_REGULAR_EXPRESSION) when git cannot describe the tree (no git, not a checkout).
 #   -DPLATEAU=<program> -DGIT=<git or empty> -DSOURCE_DIR=<dir>
 cmake_minimum_required(VERSION 3.25)
-set(describe "")
-if(GIT)
-  execute_process(COMMAND "${GIT}" describe --always --dirty --tags WORKING_DIRECTORY "${SOURCE_DIR}"
-    RESULT_VARIABLE rc OUTPUT_VARIABLE describe OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(NOT rc EQUAL 0)
-    set(describe "")
-  endif()
-endif()
+include("${SOURCE_DIR}/cmake/GitDescribe.cmake")
+plateau_git_describe(describe "${GIT}" "${SOURCE_DIR}")
 if(describe STREQUAL "")
   message("version: skipped: git cannot describe ${SOURCE_DIR}, nothing to compare the version with")
   return()
