@@ -374,7 +374,16 @@ struct Unsupported {
 struct ExprEnv {
     const std::map<std::string, double>* params = nullptr;
     const std::vector<double>* p = nullptr;  ///< boundary parameters p1, p2, ...
+    const Vec3* xyz = nullptr;               ///< the point of an integrand: x, y, z (or x1, x2, x3)
 };
+
+/// The coordinate an integrand's identifier names (x/x1 0, y/x2 1, z/x3 2), or −1.
+int coordinate_index(const std::string& s) {
+    if (s == "x" || s == "x1") return 0;
+    if (s == "y" || s == "x2") return 1;
+    if (s == "z" || s == "x3") return 2;
+    return -1;
+}
 
 bool is_function(const std::string& s) {
     static const std::set<std::string> f = {"abs",   "sqr",   "sqrt", "sin",  "cos",   "tan",     "asin",   "acos",
@@ -398,6 +407,7 @@ public:
         if (k.kind == Tok::Op) return k.text == "(" || k.text == "-" || k.text == "+";
         if (k.kind != Tok::Ident) return false;
         if (k.text == "pi") return true;
+        if (env.xyz && coordinate_index(k.text) >= 0) return true;
         if (env.params && env.params->count(k.text)) return true;
         if (is_function(k.text) && i + 1 < t.size() && t[i + 1].kind == Tok::Op && t[i + 1].text == "(") return true;
         if (env.p && param_index(k.text) > 0) return true;
@@ -496,6 +506,8 @@ private:
             const std::string& name = k->text;
             ++m_pos;
             if (name == "pi") return std::numbers::pi;
+            if (m_env.xyz)
+                if (const int c = coordinate_index(name); c >= 0) return (*m_env.xyz)[c];
             if (m_env.params) {
                 const auto it = m_env.params->find(name);
                 if (it != m_env.params->end()) return it->second;
@@ -833,12 +845,25 @@ bool block_word(const std::string& block, const std::string& w) {
 
 // ---- The reader -------------------------------------------------------------------------------
 
+/// A CONTENT integrand (c1, c2, c3): the vector field whose integral along an edge on the
+/// constraint or boundary Evolver adds to the volumes of the bodies the edge bounds.
+struct Content {
+    std::array<std::vector<Tok>, 3> c;
+    std::array<long, 3> line{0, 0, 0};  ///< where each is given
+    bool given() const { return !c[0].empty() || !c[1].empty() || !c[2].empty(); }
+};
+
 struct Boundary {
     int nparams = 0;
     long line = 0;
     std::array<std::vector<Tok>, 3> x;  ///< formulas for x1, x2, x3
     std::array<long, 3> x_line{0, 0, 0};
     bool content = false;
+    Content integrand;
+};
+
+struct Constraint {
+    Content integrand;
 };
 
 struct Vertex {
@@ -849,6 +874,8 @@ struct Vertex {
 struct Edge {
     long tail = 0, head = 0;
     long line = 0;
+    std::vector<std::string> constraints;  ///< the level-set constraints it is on
+    std::string boundary;                  ///< the parametric boundary it is on ("" = none)
 };
 struct Face {
     std::vector<long> loop;  ///< signed edge ids (or vertex ids in the simplex model)
@@ -947,6 +974,7 @@ private:
             const std::string& w = first.text;
             if (block == "boundary" && boundary_line(l)) continue;
             if (block == "constraint" && w == "content") m_content_decl = true;
+            if (block == "constraint" && constraint_line(l)) continue;
             if (!block.empty() && block_word(block, w)) continue;
             if (!block.empty() && (m_params.count(w) || w == "pi") &&
                 (block == "metric" || block == "view_matrix" || block == "view_transforms" ||
@@ -1096,10 +1124,25 @@ private:
         }
         if (w == "constraint") {
             // Level-set constraints: vertices on them keep their coordinates; content integrals
-            // change Evolver's volumes.
+            // add to Evolver's volumes.
             for (const auto& t : l.toks)
                 if (t.kind == Tok::Ident && t.text == "content") m_content_decl = true;
+            if (l.toks.size() < 2) fail(l.line, "CONSTRAINT needs a number or a name");
+            m_current_constraint = l.toks[1].kind == Tok::Ident ? l.toks[1].text : key_of(l.toks[1], l);
+            m_constraints[m_current_constraint];
             block = "constraint";
+            return;
+        }
+        if (w == "symmetric_content") {
+            m_symmetric_content = true;
+            return;
+        }
+        if (w == "integral_order_1d" || w == "integration_order_1d") {
+            size_t i = 1;
+            while (i < l.toks.size() && l.toks[i].kind == Tok::Op && l.toks[i].text == "=") ++i;
+            const double d = value(l, i, upper(w));
+            if (!(d >= 0 && d <= 99)) fail(l.line, upper(w) + " must be in [0, 99], not " + format(d));
+            m_order_1d = static_cast<int>(d);
             return;
         }
         if (w == "wulff") {
@@ -1151,11 +1194,51 @@ private:
                 any = true;
                 continue;
             }
-            if (w == "content") b.content = true;
-            if (block_word("boundary", w)) return true;  // energy/content integrands: not needed
+            if (w == "content") {
+                b.content = true;
+                content_formulas(l, i + 1, b.integrand);
+                return true;
+            }
+            if (content_formulas(l, i, b.integrand)) return true;
+            if (block_word("boundary", w)) return true;  // energy integrands: not needed
             return any;
         }
         return true;
+    }
+
+    /// Inside a CONSTRAINT declaration: the CONTENT line and its c1/c2/c3 formulas. Returns
+    /// false for the constraint's other lines (formula, energy, e1 ...).
+    bool constraint_line(const Line& l) {
+        Content& c = m_constraints[m_current_constraint].integrand;
+        if (l.toks[0].text == "content") {
+            content_formulas(l, 1, c);
+            return true;
+        }
+        return content_formulas(l, 0, c);
+    }
+
+    /// The c1/c2/c3 formulas on line l from token i, each running to the next c-label or the end
+    /// of the line. True when the line starts with one.
+    static bool content_formulas(const Line& l, size_t i, Content& out) {
+        const auto label = [&](size_t k) -> int {
+            const Tok& t = l.toks[k];
+            return t.kind == Tok::Ident && t.text.size() == 2 && t.text[0] == 'c' && t.text[1] >= '1' &&
+                           t.text[1] <= '3'
+                       ? t.text[1] - '1'
+                       : -1;
+        };
+        bool any = false;
+        while (i < l.toks.size()) {
+            const int k = label(i);
+            if (k < 0) return any;
+            size_t j = i + 1;
+            while (j < l.toks.size() && !(label(j) >= 0 && j + 1 < l.toks.size())) ++j;
+            out.c[size_t(k)].assign(l.toks.begin() + long(i + 1), l.toks.begin() + long(j));
+            out.line[size_t(k)] = l.line;
+            any = true;
+            i = j;
+        }
+        return any;
     }
 
     static std::string upper(std::string s) {
@@ -1392,6 +1475,26 @@ private:
         e.tail = vs[0];
         e.head = m_model == Model::Lagrange ? vs.back() : vs[1];
         e.line = l.line;
+        // What the content integrals need: the constraints and the boundary it is on.
+        for (size_t k = i; k < l.toks.size(); ++k) {
+            const Tok& t = l.toks[k];
+            if (t.kind != Tok::Ident) continue;
+            if (t.text == "boundary" && k + 1 < l.toks.size())
+                e.boundary = l.toks[k + 1].kind == Tok::Ident ? l.toks[k + 1].text : key_of(l.toks[k + 1], l);
+            if (t.text != "constraint" && t.text != "constraints") continue;
+            size_t j = k + 1;
+            for (; j < l.toks.size(); ++j) {
+                const Tok& c = l.toks[j];
+                if (c.kind == Tok::Comma) continue;
+                if (c.kind == Tok::Num && c.integer)
+                    e.constraints.push_back(std::to_string(to_long(l, c, what)));
+                else if (c.kind == Tok::Ident && m_constraints.count(c.text))
+                    e.constraints.push_back(c.text);
+                else
+                    break;
+            }
+            k = j - 1;
+        }
         m_edges.emplace(id, e);
     }
 
@@ -1548,6 +1651,9 @@ private:
         }
         auto vertex_index = [&](long v) { return index.at(v); };
         size_t split = 0, zero_tension = 0;
+        // Each face's part of the volume of a body it bounds with +: Evolver's facet integral
+        // over its triangles.
+        std::map<long, double> facet_content;
         for (long fid : m_face_order) {
             const Face& f = m_faces.at(fid);
             std::vector<long> loop;
@@ -1564,6 +1670,8 @@ private:
                 s.front_back.push_back(fb);
                 s.lines.push_back(f.line);
                 s.face_ids.push_back(fid);
+                facet_content[fid] +=
+                    facet_integral(s.positions[size_t(a)], s.positions[size_t(b)], s.positions[size_t(c)]);
             };
             if (loop.size() == 3) {
                 const int a = vertex_index(loop[0]), b = vertex_index(loop[1]), c = vertex_index(loop[2]);
@@ -1584,6 +1692,7 @@ private:
             }
         }
         facts.added_centres = split;
+        body_volumes(facts, facet_content);
         if (m_model != Model::Linear)
             facts.notes.push_back(upper(facts.model) +
                                   " model: the films are the flat triangles between the corner vertices (Evolver's "
@@ -1596,15 +1705,15 @@ private:
             facts.notes.push_back(std::to_string(m_constraint_vertices) +
                                   " vertices are on level-set constraints: their coordinates are used as given "
                                   "(Evolver projects them onto the constraints when it loads the datafile)");
-        if (m_boundary_content || m_content_decl)
-            if (!m_bodies.empty())
-                facts.notes.push_back(
-                    "the file declares CONTENT integrals: Evolver adds them to the volumes of the bodies their "
-                    "edges bound; Plateau's volumes are those enclosed by the faces alone");
+        if ((m_boundary_content || m_content_decl) && !m_bodies.empty())
+            facts.notes.push_back(
+                "the file declares CONTENT integrals: Plateau_volume adds them as Evolver does (along the "
+                "straight edges on the constraints and boundaries, by Evolver's quadrature); the faces alone "
+                "enclose a different volume");
         if (std::any_of(facts.bodies.begin(), facts.bodies.end(), [](const EvolverBody& b) { return b.volconst != 0; }))
             facts.notes.push_back(
-                "bodies with a VOLCONST: Evolver adds it to their volumes (it stands for what the faces do not "
-                "enclose); Plateau's volumes are those enclosed by the faces alone");
+                "bodies with a VOLCONST: Plateau_volume includes it, as Evolver's volume does (it stands for what "
+                "the faces do not enclose)");
         if (zero_tension)
             facts.notes.push_back(std::to_string(zero_tension) +
                                   " faces have tension 0 (Evolver uses them to close volumes; Plateau renders them)");
@@ -1613,6 +1722,134 @@ private:
                 "the READ section (commands) was not run: plateau cluster evolve runs the datafile "
                 "through Evolver");
         return s;
+    }
+
+    /// Evolver's facet part of a body's volume over one flat triangle: ∫ z dx dy, or under
+    /// SYMMETRIC_CONTENT ∫ (x dy dz + y dz dx + z dx dy) / 3 (Evolver's manual, "Body volume").
+    /// z is linear over the triangle, so the first is the mean z times the signed area projected
+    /// on the xy plane; the second is the signed volume of the tetrahedron (0, a, b, c).
+    double facet_integral(const Vec3& a, const Vec3& b, const Vec3& c) const {
+        if (m_symmetric_content) return a.dot(b.cross(c)) / 6.0;
+        const double area_xy = 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+        return (a.z + b.z + c.z) / 3.0 * area_xy;
+    }
+
+    /// ∫ c · dl along the straight edge from a to b, by Gauss-Legendre quadrature exact for
+    /// polynomials of degree INTEGRAL_ORDER_1D (default 3: two points), as Evolver evaluates
+    /// it: its figures are reproduced, including where the integrand is not such a polynomial
+    /// (Evolver's tankex.fe: 0.2917 per wall edge, against 0.3094 for the exact line integral).
+    double edge_integral(const Content& content, const Vec3& a, const Vec3& b) const {
+        const Vec3 d = b - a;
+        double sum = 0;
+        for (const auto& [t, w] : m_rule_1d) {
+            const Vec3 p = a + d * (0.5 * (1.0 + t));
+            const ExprEnv e{&m_params, nullptr, &p};
+            double dot = 0;
+            for (int k = 0; k < 3; ++k) {
+                const auto& f = content.c[size_t(k)];
+                if (f.empty()) continue;
+                try {
+                    Expr ex(f, 0, e);
+                    const double v = ex.parse();
+                    if (ex.pos() != f.size())
+                        throw Unsupported{"'" + printable(f[ex.pos()].text) + "' after the end of the formula"};
+                    dot += v * d[k];
+                } catch (const Unsupported& u) {
+                    throw Unsupported{"c" + std::to_string(k + 1) + " (line " +
+                                      std::to_string(content.line[size_t(k)]) + "): " + u.what};
+                }
+            }
+            sum += 0.5 * w * dot;
+        }
+        if (!std::isfinite(sum)) throw Unsupported{"a non-finite value"};
+        return sum;
+    }
+
+    /// The n-point Gauss-Legendre rule on [-1, 1]: (node, weight) pairs (nodes by Newton's
+    /// method on the Legendre polynomial from the Chebyshev guesses; Abramowitz & Stegun 25.4.29).
+    static std::vector<std::pair<double, double>> gauss_legendre(int n) {
+        // Pn(x) and Pn'(x), by the three-term recurrence.
+        const auto legendre = [n](double x) {
+            double pm = 1, pn = x;
+            for (int k = 2; k <= n; ++k) {
+                const double next = ((2 * k - 1) * x * pn - (k - 1) * pm) / k;
+                pm = pn, pn = next;
+            }
+            return std::pair{pn, n * (x * pn - pm) / (x * x - 1)};
+        };
+        std::vector<std::pair<double, double>> r;
+        for (int i = 0; i < n; ++i) {
+            double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
+            for (int it = 0; it < 100; ++it) {
+                const auto [p, dp] = legendre(x);
+                const double dx = p / dp;
+                x -= dx;
+                if (std::abs(dx) <= 1e-15) break;
+            }
+            const double dp = legendre(x).second;
+            r.emplace_back(x, 2 / ((1 - x * x) * dp * dp));
+        }
+        return r;
+    }
+
+    /// The content integrals of edge `id` as they enter a body bounded by a face that the edge
+    /// runs along positively and that bounds the body positively (Evolver's manual, "Level set
+    /// constraints": then the integral along the edge's direction is added). Evolver 2.70 adds a
+    /// BOUNDARY's content with the opposite sign (measured: its column.fe, and the same with an
+    /// edge reversed); it integrates over FIXED edges too (measured: tankex.fe with a wall edge
+    /// FIXED keeps its volume).
+    double edge_content(long id) const {
+        const Edge& e = m_edges.at(id);
+        const Vec3 &a = m_vertices.at(e.tail).p, &b = m_vertices.at(e.head).p;
+        double sum = 0;
+        for (const auto& name : e.constraints)
+            if (const auto it = m_constraints.find(name); it != m_constraints.end() && it->second.integrand.given())
+                sum += edge_integral(it->second.integrand, a, b);
+        if (!e.boundary.empty())
+            if (const auto it = m_boundaries.find(e.boundary); it != m_boundaries.end() && it->second.integrand.given())
+                sum -= edge_integral(it->second.integrand, a, b);
+        return sum;
+    }
+
+    /// Every body's volume as Evolver defines it ("Body volume" in its manual): the facet
+    /// integral over its faces, the content integrals along their edges (added to the body when
+    /// the edge runs positively along a face that bounds it positively) and VOLCONST.
+    void body_volumes(EvolverFacts& facts, const std::map<long, double>& facet_content) {
+        std::map<long, double> edge_cache;
+        std::string problem;
+        m_rule_1d = gauss_legendre(m_order_1d / 2 + 1);
+        for (auto& stated : facts.bodies) {
+            const Body& body = m_bodies.at(stated.id);
+            double v = stated.volconst;
+            bool ok = true;
+            for (long signed_face : body.faces) {
+                const long fid = std::labs(signed_face);
+                const double sign = signed_face > 0 ? 1.0 : -1.0;
+                const auto fc = facet_content.find(fid);
+                if (fc != facet_content.end()) v += sign * fc->second;
+                if (m_simplex) continue;
+                for (long signed_edge : m_faces.at(fid).loop) {
+                    const long eid = std::labs(signed_edge);
+                    auto it = edge_cache.find(eid);
+                    if (it == edge_cache.end()) {
+                        double c = 0;
+                        try {
+                            c = edge_content(eid);
+                        } catch (const Unsupported& u) {
+                            if (problem.empty())
+                                problem = "the CONTENT integrand on edge " + std::to_string(eid) + " (line " +
+                                          std::to_string(m_edges.at(eid).line) + ") cannot be evaluated: " + u.what;
+                            c = std::numeric_limits<double>::quiet_NaN();
+                        }
+                        it = edge_cache.emplace(eid, c).first;
+                    }
+                    if (it->second != 0) v += sign * (signed_edge > 0 ? 1.0 : -1.0) * it->second;
+                    ok = ok && std::isfinite(it->second);
+                }
+            }
+            stated.rule_volume = ok ? v : std::numeric_limits<double>::quiet_NaN();
+        }
+        if (!problem.empty()) facts.notes.push_back(problem + "; Plateau_volume is left out for the bodies it bounds");
     }
 
     enum class Model { Linear, Quadratic, Lagrange };
@@ -1626,6 +1863,11 @@ private:
     std::string m_current_boundary;
     Model m_model = Model::Linear;
     bool m_simplex = false, m_read_section = false, m_boundary_content = false, m_content_decl = false;
+    bool m_symmetric_content = false;
+    int m_order_1d = 3;  ///< INTEGRAL_ORDER_1D: the polynomial degree edge integrals are exact for
+    std::vector<std::pair<double, double>> m_rule_1d;  ///< its Gauss-Legendre rule
+    std::map<std::string, Constraint> m_constraints;
+    std::string m_current_constraint;
     size_t m_constraint_vertices = 0;
     std::map<long, Vertex> m_vertices;
     std::vector<long> m_vertex_order;

@@ -46,6 +46,10 @@ struct EvolverBody {
     double target_volume = std::numeric_limits<double>::quiet_NaN();  ///< `volume` (prescribed)
     double volume = std::numeric_limits<double>::quiet_NaN();  ///< Evolver's computed volume (dump `/*actual:*/`, run)
     double volconst = 0;                                       ///< `volconst`, added by Evolver to its volume
+    /// The volume as Evolver defines it, evaluated by Plateau from the file: the facet integral
+    /// (∫ z dx dy, or (x, y, z)/3 · n under SYMMETRIC_CONTENT), the CONTENT edge integrals and
+    /// `volconst`. For a body its faces close, without content or volconst, the enclosed volume.
+    double rule_volume = std::numeric_limits<double>::quiet_NaN();
     double pressure = std::numeric_limits<double>::quiet_NaN();  ///< `pressure` or `lagrange_multiplier`
     bool pressure_prescribed = false;                            ///< the datafile prescribes the pressure
 };

@@ -98,7 +98,8 @@ ordered_json evolver_json(const Cluster& c, const geometry::EvolverFacts& f, con
         e["volconst"] = b.volconst;
         e["pressure"] = num_or_null(b.pressure);
         e["pressure_prescribed"] = b.pressure_prescribed;
-        e["plateau_volume"] = num_or_null(file_volume(c, b));
+        e["plateau_volume"] = num_or_null(b.rule_volume);
+        e["enclosed_volume"] = num_or_null(file_volume(c, b));
         bodies.push_back(e);
     }
     j["bodies"] = bodies;
@@ -225,12 +226,10 @@ void print_evolver_text(const Cluster& c, const geometry::EvolverFacts& f, const
     if (!f.bodies.empty()) {
         std::printf(
             "\nbody  region  target_volume        Evolver_volume       Plateau_volume       rel_diff  pressure\n");
-        for (const auto& b : f.bodies) {
-            const double pv = file_volume(c, b);
+        for (const auto& b : f.bodies)
             std::printf("%4ld  %6d  %-19s  %-19s  %-19.15g  %-8s  %s%s\n", b.id, b.region, g(b.target_volume).c_str(),
-                        g(b.volume).c_str(), pv, rel(pv + b.volconst, b.volume).c_str(), g(b.pressure).c_str(),
+                        g(b.volume).c_str(), b.rule_volume, rel(b.rule_volume, b.volume).c_str(), g(b.pressure).c_str(),
                         b.pressure_prescribed ? " (prescribed)" : "");
-        }
     }
     for (const auto& n : f.notes) std::printf("note           %s\n", n.c_str());
 }

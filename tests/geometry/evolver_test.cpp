@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -101,6 +102,7 @@ void expect_matches_evolver(const std::string& dmp, const std::string& txt) {
     for (const auto& b : facts->bodies) {
         ASSERT_TRUE(f.volume.count(b.id));
         expect_rel(c->regions()[size_t(b.region)].volume, f.volume.at(b.id), 1e-9, "body " + std::to_string(b.id));
+        expect_rel(b.rule_volume, f.volume.at(b.id), 1e-9, "Evolver's definition, body " + std::to_string(b.id));
         // The dump's own /*actual:*/ volume (15 digits) and its prescribed volume.
         expect_rel(b.volume, f.volume.at(b.id), 1e-12, "dump's actual volume of body " + std::to_string(b.id));
         expect_rel(b.target_volume, f.target.at(b.id), 1e-12, "target volume of body " + std::to_string(b.id));
@@ -392,6 +394,146 @@ TEST(EvolverFile, MalformedFilesNameTheFileAndLine) {
 }
 
 // Files through the cluster factory: the right reader by extension, errors naming the file.
+// Evolver's volume of a body is the facet integral ∫ z dx dy (or (x, y, z)/3 · n under
+// SYMMETRIC_CONTENT), the CONTENT edge integrals and VOLCONST (Evolver's manual, "Body volume").
+// Every expected volume below is Evolver's own: Surface Evolver 2.70 (evolver-nox-d -x) loading
+// the datafile shown and printing body[1].volume with 17 digits.
+namespace {
+/// Evolver's tankex.fe (SYMMETRIC_CONTENT, a tank wall of constraint 2 with CONTENT, a flat
+/// base) without its energies, named quantity and READ section, with `extra` prepended and the
+/// wall's edge lines and the face lines given.
+std::string tank(const std::string& extra, const std::string& edges, const std::string& faces) {
+    return extra + R"(
+SYMMETRIC_CONTENT
+PARAMETER ENDT = 0.707
+PARAMETER WALLT = 0.707
+#define TR 1.00
+constraint 1
+function: y = 0
+#define vstuff (TR^2/3*y/(x^2 + z^2))
+constraint 2 CONVEX
+function: x^2 + z^2 = TR^2
+content:
+c1: vstuff*z - z*y/6 + vstuff*z/2
+c2: 0
+c3: -vstuff*x + x*y/6 - vstuff*x/2
+vertices
+1 0.5 0.0 0.5 constraint 1
+2 0.5 0.0 -0.5 constraint 1
+3 -0.5 0.0 -0.5 constraint 1
+4 -0.5 0.0 0.5 constraint 1
+5 1.0 0.5 0.0 constraint 2
+6 0.0 0.5 -1.0 constraint 2
+7 -1.0 0.5 0.0 constraint 2
+8 0.0 0.5 1.0 constraint 2
+edges
+1 2 1 constraint 1
+2 1 4 constraint 1
+3 4 3 constraint 1
+4 3 2 constraint 1
+)" + edges +
+           R"(
+9 1 8
+10 1 5
+11 2 5
+12 2 6
+13 3 6
+14 3 7
+15 4 7
+16 4 8
+faces
+)" + faces +
+           R"(
+bodies
+1 1 2 3 4 5 6 7 8 volume 0.6
+)";
+}
+const std::string kWall = "5 5 6 constraint 2\n6 6 7 constraint 2\n7 7 8 constraint 2\n8 8 5 constraint 2";
+const std::string kTankFaces =
+    "1 13 6 -14\n2 3 14 -15\n3 15 7 -16\n4 2 16 -9\n5 9 8 -10\n6 1 10 -11\n7 11 5 -12\n8 4 12 -13";
+double tank_volume(const std::string& text) {
+    const EvolverSurface s = parse_evolver_file(text, "tank.fe");
+    EXPECT_EQ(s.facts.bodies.size(), 1u);
+    return s.facts.bodies.at(0).rule_volume;
+}
+}  // namespace
+
+TEST(EvolverFile, ContentIntegralsUseEvolversQuadrature) {
+    // The wall's content is not a polynomial along a chord of the cylinder: Evolver's 2-point
+    // Gauss rule (INTEGRAL_ORDER_1D 3) gives 0.2917 per wall edge, the exact integral 0.3094.
+    EXPECT_NEAR(tank_volume(tank("", kWall, kTankFaces)), 0.6666666666666663, 1e-14);
+    // Three points with INTEGRAL_ORDER_1D 5.
+    EXPECT_NEAR(tank_volume(tank("integral_order_1d 5", kWall, kTankFaces)), 0.75, 1e-14);
+    // Without SYMMETRIC_CONTENT the facets' ∫ z dx dy replaces their (x, y, z)/3 · n.
+    std::string plain = tank("", kWall, kTankFaces);
+    plain.erase(plain.find("SYMMETRIC_CONTENT"), 17);
+    EXPECT_NEAR(tank_volume(plain), 0.33333333333333304, 1e-14);
+    // A wall edge FIXED still counts; an edge reversed (and used reversed) is the same edge.
+    EXPECT_NEAR(
+        tank_volume(tank("", "5 5 6 constraint 2 fixed\n6 6 7 constraint 2\n7 7 8 constraint 2\n8 8 5 constraint 2",
+                         kTankFaces)),
+        0.6666666666666663, 1e-14);
+    std::string faces = kTankFaces;
+    faces.replace(faces.find("7 11 5 -12"), 10, "7 11 -5 -12");
+    EXPECT_NEAR(
+        tank_volume(tank("", "5 6 5 constraint 2\n6 6 7 constraint 2\n7 7 8 constraint 2\n8 8 5 constraint 2", faces)),
+        0.6666666666666663, 1e-14);
+}
+
+TEST(EvolverFile, ContentPlateauCannotEvaluateLeavesTheVolumeOutWithANote) {
+    std::string text = tank("", kWall, kTankFaces);
+    text.replace(text.find("c2: 0"), 5, "c2: quantity_value");
+    EvolverSurface s;
+    ASSERT_EQ(error_of([&] { s = parse_evolver_file(text, "tank.fe"); }), "(no error)");  // it still loads
+    EXPECT_TRUE(std::isnan(s.facts.bodies.at(0).rule_volume));
+    const auto has_note = [](const EvolverFacts& f, const std::string& what) {
+        return std::any_of(f.notes.begin(), f.notes.end(),
+                           [&](const std::string& n) { return n.find(what) != std::string::npos; });
+    };
+    std::string notes;
+    for (const auto& n : s.facts.notes) notes += n + "\n";
+    EXPECT_TRUE(has_note(s.facts, "the CONTENT integrand on edge 6 (line 30) cannot be evaluated")) << notes;
+    EXPECT_TRUE(has_note(s.facts, "c2 (line 13): 'quantity_value'")) << notes;
+}
+
+TEST(EvolverFile, BodyVolumesFollowEvolversFacetIntegralAndVolconst) {
+    // The six vertical sides of a hexagonal prism of circumradius 1 and height 1.1 (Evolver's
+    // catbody.fe, its vertices given as coordinates), oriented outwards, the rest of the volume
+    // in VOLCONST 2π rmax² zmax. ∫ z dx dy vanishes on vertical sides: the volume is VOLCONST,
+    // as Evolver 2.70 prints for catbody.fe (3.4557519189487729).
+    std::string prism = R"(
+parameter rmax = 1
+parameter zmax = 0.55
+vertices
+)";
+    for (int ring = 0; ring < 2; ++ring)
+        for (int k = 0; k < 6; ++k)
+            prism += std::to_string(6 * ring + k + 1) + " rmax*cos(" + std::to_string(k) + "*pi/3) rmax*sin(" +
+                     std::to_string(k) + "*pi/3) " + (ring ? "-zmax" : "zmax") + "\n";
+    prism += "edges\n";
+    for (int k = 0; k < 6; ++k)
+        prism += std::to_string(k + 1) + " " + std::to_string(k + 1) + " " + std::to_string((k + 1) % 6 + 1) + "\n";
+    for (int k = 0; k < 6; ++k)
+        prism += std::to_string(k + 7) + " " + std::to_string(k + 7) + " " + std::to_string((k + 1) % 6 + 7) + "\n";
+    for (int k = 0; k < 6; ++k)
+        prism += std::to_string(k + 13) + " " + std::to_string(k + 1) + " " + std::to_string(k + 7) + "\n";
+    prism += "faces\n";
+    for (int k = 0; k < 6; ++k)
+        prism += std::to_string(k + 1) + " " + std::to_string(k + 13) + " " + std::to_string(k + 7) + " -" +
+                 std::to_string((k + 1) % 6 + 13) + " -" + std::to_string(k + 1) + "\n";
+    prism += "bodies\n1 1 2 3 4 5 6 volconst 2*pi*rmax^2*zmax volume 1.1\n";
+    const double volconst = 2 * std::numbers::pi * 0.55;
+    const EvolverSurface s = parse_evolver_file(prism, "prism.fe");
+    ASSERT_EQ(s.facts.bodies.size(), 1u);
+    EXPECT_NEAR(s.facts.bodies[0].rule_volume, 3.4557519189487729, 1e-14);
+    EXPECT_NEAR(s.facts.bodies[0].rule_volume, volconst, 1e-14);
+    // SYMMETRIC_CONTENT: each side adds (distance of its plane from the axis × its area) / 3 =
+    // sin(π/3) · 1.1 / 3; Evolver 2.70 on catbody.fe with the keyword: 5.3610078072745377.
+    const EvolverSurface sym = parse_evolver_file("SYMMETRIC_CONTENT\n" + prism, "prism.fe");
+    EXPECT_NEAR(sym.facts.bodies[0].rule_volume, 5.3610078072745377, 1e-14);
+    EXPECT_NEAR(sym.facts.bodies[0].rule_volume, volconst + 6 * std::sin(std::numbers::pi / 3) * 1.1 / 3, 1e-14);
+}
+
 TEST(EvolverFile, FactoryReadsEvolverFilesByExtension) {
     const auto c = make_cluster(kData + "cluster5.dmp");
     ASSERT_TRUE(c->as_mesh());
@@ -428,8 +570,9 @@ namespace {
 struct Example {
     const char* name;
     const char* refused;  ///< the error after "NAME.fe:", or nullptr: the file loads
-    /// Loads: how Evolver's volumes are comparable. "closed": every body is enclosed by its faces
-    /// (volumes to 1e-9); otherwise the note that says why Plateau's volume is not Evolver's.
+    /// Loads: "closed": every body is enclosed by its faces, whose volume is Evolver's (to 1e-9);
+    /// otherwise the note that says what completes Evolver's volume (VOLCONST, CONTENT). Either
+    /// way Plateau's evaluation of Evolver's definition (EvolverBody::rule_volume) is Evolver's.
     const char* volumes = "closed";
     /// Loads: the note that says why Evolver's total_area is not the films' area (nullptr: it is).
     const char* area_note = nullptr;
@@ -525,6 +668,8 @@ TEST(EvolverFile, EveryEvolverExampleLoadsAndAgreesWithEvolverOrIsRefusedInOneLi
             EXPECT_TRUE(has_note(*facts, x.area_note));
         else
             expect_rel(total_area(*c), f.total_area, 1e-9, "total area");
+        for (const auto& b : facts->bodies)
+            expect_rel(b.rule_volume, f.volume.at(b.id), 1e-9, "Evolver's definition, body " + std::to_string(b.id));
         if (std::string(x.volumes) != "closed") {
             EXPECT_TRUE(has_note(*facts, x.volumes));
             continue;
