@@ -480,6 +480,60 @@ TEST(EvolverFile, ContentIntegralsUseEvolversQuadrature) {
         0.6666666666666663, 1e-14);
 }
 
+TEST(EvolverFile, BoundaryContentEntersWithEvolversSign) {
+    // Evolver's column.fe without its energies and READ section: a skewed hexagonal column
+    // between two rings, open at the top, where boundary 1's CONTENT ZH·x dy stands for the
+    // missing lid (ZH times its area, 3√3/2 RAD²: 0.00051961524227066). Evolver 2.70 prints
+    // 0.00051961524227066313, also with the first top edge reversed (and used reversed): a
+    // boundary's content enters with the sign opposite to the constraints' rule.
+    const auto column = [](bool reversed) {
+        std::string t = R"(
+parameter RAD = 0.05
+parameter ZH = 0.08
+parameter SHIFT = 0.025
+BOUNDARY 1 PARAMETERS 1
+X1: RAD*cos(P1)
+X2: RAD*sin(P1) + SHIFT
+X3: ZH
+CONTENT
+c1: 0
+c2: ZH*x
+c3: 0
+BOUNDARY 2 PARAMETERS 1
+X1: RAD*cos(P1)
+X2: RAD*sin(P1)
+X3: 0
+vertices
+)";
+        for (int ring = 0; ring < 2; ++ring)
+            for (int k = 0; k < 6; ++k)
+                t += std::to_string(6 * ring + k + 1) + " " + std::to_string(k) + "*pi/3 boundary " +
+                     std::to_string(ring + 1) + " fixed\n";
+        t += "edges\n";
+        for (int ring = 0; ring < 2; ++ring)
+            for (int k = 0; k < 6; ++k) {
+                int a = 6 * ring + k + 1, b = 6 * ring + (k + 1) % 6 + 1;
+                if (reversed && ring == 0 && k == 0) std::swap(a, b);
+                t += std::to_string(6 * ring + k + 1) + " " + std::to_string(a) + " " + std::to_string(b) +
+                     " boundary " + std::to_string(ring + 1) + " fixed\n";
+            }
+        for (int k = 0; k < 6; ++k)
+            t += std::to_string(k + 13) + " " + std::to_string(k + 1) + " " + std::to_string(k + 7) + "\n";
+        t += "faces\n";
+        for (int k = 0; k < 6; ++k)
+            t += std::to_string(k + 1) + " " + (reversed && k == 0 ? "" : "-") + std::to_string(k + 1) + " " +
+                 std::to_string(k + 13) + " " + std::to_string(k + 7) + " -" + std::to_string((k + 1) % 6 + 13) + "\n";
+        return t + "bodies\n1 1 2 3 4 5 6 volume 0.00045\n";
+    };
+    for (bool reversed : {false, true}) {
+        SCOPED_TRACE(reversed ? "first top edge reversed" : "as in column.fe");
+        const EvolverSurface s = parse_evolver_file(column(reversed), "column.fe");
+        ASSERT_EQ(s.facts.bodies.size(), 1u);
+        EXPECT_NEAR(s.facts.bodies[0].rule_volume, 0.00051961524227066313, 1e-18);
+        EXPECT_NEAR(s.facts.bodies[0].rule_volume, 0.08 * 1.5 * std::sqrt(3.0) * 0.05 * 0.05, 1e-18);
+    }
+}
+
 TEST(EvolverFile, ContentPlateauCannotEvaluateLeavesTheVolumeOutWithANote) {
     std::string text = tank("", kWall, kTankFaces);
     text.replace(text.find("c2: 0"), 5, "c2: quantity_value");
