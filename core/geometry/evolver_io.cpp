@@ -1102,7 +1102,7 @@ private:
             Boundary b;
             b.line = l.line;
             if (l.toks.size() < 4) fail(l.line, "BOUNDARY: expected 'BOUNDARY n PARAMETERS k'");
-            const std::string name = l.toks[1].kind == Tok::Ident ? l.toks[1].text : key_of(l.toks[1], l);
+            const std::string name = key_of(l.toks[1], l);
             if (l.toks[2].text != "parameters" && l.toks[2].text != "parameter")
                 fail(l.line, "BOUNDARY " + name + ": expected PARAMETERS after the boundary number, found '" +
                                  printable(l.toks[2].text) + "'");
@@ -1128,7 +1128,7 @@ private:
             for (const auto& t : l.toks)
                 if (t.kind == Tok::Ident && t.text == "content") m_content_decl = true;
             if (l.toks.size() < 2) fail(l.line, "CONSTRAINT needs a number or a name");
-            m_current_constraint = l.toks[1].kind == Tok::Ident ? l.toks[1].text : key_of(l.toks[1], l);
+            m_current_constraint = key_of(l.toks[1], l);
             m_constraints[m_current_constraint];
             block = "constraint";
             return;
@@ -1250,7 +1250,10 @@ private:
         std::snprintf(buf, sizeof buf, "%.15g", v);
         return buf;
     }
+    /// The name a declaration or an element gives a boundary or constraint: an identifier, or a
+    /// whole number (as text).
     std::string key_of(const Tok& t, const Line& l) const {
+        if (t.kind == Tok::Ident) return t.text;
         if (t.kind != Tok::Num || !t.integer)
             fail(l.line, "expected a number or a name, found '" + printable(t.text) + "'");
         return std::to_string(to_long(l, t, "name"));
@@ -1386,8 +1389,7 @@ private:
         for (size_t k = i; k < l.toks.size(); ++k) {
             const Tok& t = l.toks[k];
             if (t.kind != Tok::Ident) continue;
-            if ((t.text == "boundary") && k + 1 < l.toks.size())
-                boundary = l.toks[k + 1].kind == Tok::Ident ? l.toks[k + 1].text : key_of(l.toks[k + 1], l);
+            if ((t.text == "boundary") && k + 1 < l.toks.size()) boundary = key_of(l.toks[k + 1], l);
             if (t.text == "constraint" || t.text == "constraints") vx.constraint = true;
         }
         if (!boundary.empty()) {
@@ -1479,8 +1481,7 @@ private:
         for (size_t k = i; k < l.toks.size(); ++k) {
             const Tok& t = l.toks[k];
             if (t.kind != Tok::Ident) continue;
-            if (t.text == "boundary" && k + 1 < l.toks.size())
-                e.boundary = l.toks[k + 1].kind == Tok::Ident ? l.toks[k + 1].text : key_of(l.toks[k + 1], l);
+            if (t.text == "boundary" && k + 1 < l.toks.size()) e.boundary = key_of(l.toks[k + 1], l);
             if (t.text != "constraint" && t.text != "constraints") continue;
             size_t j = k + 1;
             for (; j < l.toks.size(); ++j) {
