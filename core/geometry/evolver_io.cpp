@@ -1739,10 +1739,11 @@ private:
     /// polynomials of degree INTEGRAL_ORDER_1D (default 3: two points), as Evolver evaluates
     /// it: its figures are reproduced, including where the integrand is not such a polynomial
     /// (Evolver's tankex.fe: 0.2917 per wall edge, against 0.3094 for the exact line integral).
-    double edge_integral(const Content& content, const Vec3& a, const Vec3& b) const {
+    using Rule = std::vector<std::pair<double, double>>;  ///< Gauss-Legendre (node, weight) on [-1, 1]
+    double edge_integral(const Content& content, const Vec3& a, const Vec3& b, const Rule& rule) const {
         const Vec3 d = b - a;
         double sum = 0;
-        for (const auto& [t, w] : m_rule_1d) {
+        for (const auto& [t, w] : rule) {
             const Vec3 p = a + d * (0.5 * (1.0 + t));
             const ExprEnv e{&m_params, nullptr, &p};
             double dot = 0;
@@ -1768,7 +1769,7 @@ private:
 
     /// The n-point Gauss-Legendre rule on [-1, 1]: (node, weight) pairs (nodes by Newton's
     /// method on the Legendre polynomial from the Chebyshev guesses; Abramowitz & Stegun 25.4.29).
-    static std::vector<std::pair<double, double>> gauss_legendre(int n) {
+    static Rule gauss_legendre(int n) {
         // Pn(x) and Pn'(x), by the three-term recurrence.
         const auto legendre = [n](double x) {
             double pm = 1, pn = x;
@@ -1778,7 +1779,7 @@ private:
             }
             return std::pair{pn, n * (x * pn - pm) / (x * x - 1)};
         };
-        std::vector<std::pair<double, double>> r;
+        Rule r;
         for (int i = 0; i < n; ++i) {
             double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
             for (int it = 0; it < 100; ++it) {
@@ -1799,26 +1800,32 @@ private:
     /// BOUNDARY's content with the opposite sign (measured: its column.fe, and the same with an
     /// edge reversed); it integrates over FIXED edges too (measured: tankex.fe with a wall edge
     /// FIXED keeps its volume).
-    double edge_content(long id) const {
+    double edge_content(long id, const Rule& rule) const {
         const Edge& e = m_edges.at(id);
         const Vec3 &a = m_vertices.at(e.tail).p, &b = m_vertices.at(e.head).p;
         double sum = 0;
         for (const auto& name : e.constraints)
             if (const auto it = m_constraints.find(name); it != m_constraints.end() && it->second.integrand.given())
-                sum += edge_integral(it->second.integrand, a, b);
+                sum += edge_integral(it->second.integrand, a, b, rule);
         if (!e.boundary.empty())
             if (const auto it = m_boundaries.find(e.boundary); it != m_boundaries.end() && it->second.integrand.given())
-                sum -= edge_integral(it->second.integrand, a, b);
+                sum -= edge_integral(it->second.integrand, a, b, rule);
         return sum;
     }
 
     /// Every body's volume as Evolver defines it ("Body volume" in its manual): the facet
     /// integral over its faces, the content integrals along their edges (added to the body when
     /// the edge runs positively along a face that bounds it positively) and VOLCONST.
-    void body_volumes(EvolverFacts& facts, const std::map<long, double>& facet_content) {
+    void body_volumes(EvolverFacts& facts, const std::map<long, double>& facet_content) const {
+        const auto has_content = [](const auto& declared) {
+            return std::any_of(declared.begin(), declared.end(),
+                               [](const auto& named) { return named.second.integrand.given(); });
+        };
+        // The edges matter only when a constraint or boundary has a CONTENT integrand.
+        const bool edges = !m_simplex && (has_content(m_constraints) || has_content(m_boundaries));
+        const Rule rule = edges ? gauss_legendre(m_order_1d / 2 + 1) : Rule{};
         std::map<long, double> edge_cache;
         std::string problem;
-        m_rule_1d = gauss_legendre(m_order_1d / 2 + 1);
         for (auto& stated : facts.bodies) {
             const Body& body = m_bodies.at(stated.id);
             double v = stated.volconst;
@@ -1828,14 +1835,14 @@ private:
                 const double sign = signed_face > 0 ? 1.0 : -1.0;
                 const auto fc = facet_content.find(fid);
                 if (fc != facet_content.end()) v += sign * fc->second;
-                if (m_simplex) continue;
+                if (!edges) continue;
                 for (long signed_edge : m_faces.at(fid).loop) {
                     const long eid = std::labs(signed_edge);
                     auto it = edge_cache.find(eid);
                     if (it == edge_cache.end()) {
                         double c = 0;
                         try {
-                            c = edge_content(eid);
+                            c = edge_content(eid, rule);
                         } catch (const Unsupported& u) {
                             if (problem.empty())
                                 problem = "the CONTENT integrand on edge " + std::to_string(eid) + " (line " +
@@ -1844,7 +1851,7 @@ private:
                         }
                         it = edge_cache.emplace(eid, c).first;
                     }
-                    if (it->second != 0) v += sign * (signed_edge > 0 ? 1.0 : -1.0) * it->second;
+                    v += sign * (signed_edge > 0 ? 1.0 : -1.0) * it->second;
                     ok = ok && std::isfinite(it->second);
                 }
             }
@@ -1866,7 +1873,6 @@ private:
     bool m_simplex = false, m_read_section = false, m_boundary_content = false, m_content_decl = false;
     bool m_symmetric_content = false;
     int m_order_1d = 3;  ///< INTEGRAL_ORDER_1D: the polynomial degree edge integrals are exact for
-    std::vector<std::pair<double, double>> m_rule_1d;  ///< its Gauss-Legendre rule
     std::map<std::string, Constraint> m_constraints;
     std::string m_current_constraint;
     size_t m_constraint_vertices = 0;
