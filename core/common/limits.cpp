@@ -1,6 +1,7 @@
 #include "common/limits.h"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -31,6 +32,20 @@ std::uint64_t available_memory_bytes() {
         }
     }
     return avail;
+}
+
+std::uint64_t resident_bytes() {
+    std::ifstream in("/proc/self/statm");
+    std::uint64_t size = 0, resident = 0;
+    const long page = sysconf(_SC_PAGESIZE);
+    if (!(in >> size >> resident) || page <= 0) return 0;
+    return resident * static_cast<std::uint64_t>(page);
+}
+
+std::uint64_t peak_resident_bytes() {
+    rusage ru{};
+    if (getrusage(RUSAGE_SELF, &ru) != 0 || ru.ru_maxrss <= 0) return 0;
+    return static_cast<std::uint64_t>(ru.ru_maxrss) * 1024;  // Linux reports kilobytes
 }
 
 std::string format_bytes(double bytes) {

@@ -50,6 +50,11 @@ std::uint64_t available_memory_bytes();
 /// exceeds what is available (nothing is checked when that is unknown).
 void check_memory(double bytes, const std::string& what);
 
+/// This process's resident memory now (Linux: /proc/self/statm), and the most it has held
+/// (getrusage's ru_maxrss); 0 when unknown.
+std::uint64_t resident_bytes();
+std::uint64_t peak_resident_bytes();
+
 /// "1.25 GB"
 std::string format_bytes(double bytes);
 

@@ -12,6 +12,7 @@
 #include "common/error.h"
 #include "io/atomic_file.h"
 #include "io/ocio.h"
+#include "render/aov.h"
 
 namespace plateau::render {
 
@@ -247,21 +248,55 @@ double write_render_outputs(RenderResult&& r, const OutputSettings& o,
     return look.exposure_stops;
 }
 
-double render_memory_bytes(int width, int height, const RenderSettings& rs, size_t spectral_nodes, bool gathered) {
-    const bool any_aov = !rs.aovs.empty() || !rs.shortcuts.skip_unused_aovs;
-    // The renderer keeps all seven AOV planes while rendering when any is asked for.
-    const double channels = 3.0 + (any_aov ? 7.0 : 0.0) + (rs.spectral ? double(spectral_nodes) : 0.0);
-    const double pixels = double(width) * double(height);
-    // The anti-aliasing's per-pixel decisions (display Lab, 12 bytes) and, when the first pass
-    // has several samples, their spread and the sums kept for the second pass (4 + 40 bytes).
+double render_memory_bytes(int width, int height, const RenderSettings& rs, size_t spectral_nodes,
+                           const RenderMemoryPlan& plan) {
+    const double pixels = double(width) * double(height), f = sizeof(float);
+    // The planes of one result, per pixel: XYZ, the AOV channels the renderer computes (those
+    // asked for, or all of them without skip_unused_aovs) and the spectral channels.
+    double aov_channels = 0;
+    for (Aov a : all_aovs())
+        if (!rs.shortcuts.skip_unused_aovs ||
+            std::find(rs.aovs.begin(), rs.aovs.end(), evaluate_aov(a, {}).name) != rs.aovs.end())
+            aov_channels += double(aov_channel_names(a).size());
+    const double nodes = rs.spectral ? double(spectral_nodes) : 0.0;
+    const double planes = f * (3 + aov_channels + nodes);
+    // While rendering: the first pass's display Lab (3 floats) per pixel and, when the first pass
+    // has several samples, its spread (a float) and its sums (4 doubles, padded: 40 bytes).
+    // Pooling keeps each refined pixel's list entry (12 bytes) and adaptive_spp samples (20 bytes
+    // and a spectrum each), counted for a tenth of the pixels.
     const bool adaptive = rs.adaptive_spp > rs.samples_per_pixel;
-    double aa = adaptive ? 12.0 + (rs.samples_per_pixel > 1 ? 44.0 : 0.0) : 0.0;
-    // Pooling: each refined pixel's entry in its tile's list (12 bytes) and its samples (20 bytes
-    // and the spectrum each), counted for a fifth of the pixels refined (the presets refine 4–8 %).
+    double passes = adaptive ? 3 * f + (rs.samples_per_pixel > 1 ? f + 40.0 : 0.0) : 0.0;
     if (adaptive && rs.samples_per_pixel == 1 && rs.adaptive_pool)
-        aa += 0.2 * (12.0 + rs.adaptive_spp * (20.0 + (rs.spectral ? 4.0 * double(spectral_nodes) : 0.0)));
-    // Result + EXR image (+ the gather buffer), then RGB for the EXR, RGB and bytes for the PNG.
-    return pixels * (sizeof(float) * (channels * (gathered ? 3.0 : 2.0) + 3.0 + 3.0 + 1.0) + aa);
+        passes += 0.1 * (12.0 + rs.adaptive_spp * (20.0 + f * nodes));
+    const bool side_by_side = plan.stereo == "side-by-side", anaglyph = plan.stereo == "anaglyph";
+    const bool stereo = side_by_side || anaglyph;
+    const double eyes = stereo ? 2.0 : 1.0;
+    // Rendering (the second eye's beside the first's), then gathering the ranks' tiles on rank 0:
+    // the planes, this rank's packed and everyone's received (at most a whole image each).
+    double peak = (eyes - 1) * planes + planes + passes;
+    if (plan.gathered) peak = std::max(peak, (eyes - 1) * planes + 3 * planes);
+    // Joining the eyes: both, and the joined plane at hand (the widest: XYZ or the spectra,
+    // twice as wide) or the anaglyph's colour.
+    if (side_by_side) peak = std::max(peak, 2 * planes + 2 * f * std::max(3.0, nodes));
+    if (anaglyph) peak = std::max(peak, 2 * planes + 3 * f);
+    // Writing: the image's planes, the PNG's bytes (3 per pixel) and the colour copies. The
+    // linear Rec.709 colour replaces the XYZ in place when it is the one colour space written;
+    // otherwise it and the EXR's colour (ACEScg) are copies. The EXR's half channels are
+    // converted 128 rows at a time.
+    const double out_pixels = side_by_side ? 2 : 1;
+    const double out_planes = anaglyph ? f * (3 + aov_channels) : planes;
+    double writing = out_planes;
+    if (const OutputSettings* o = plan.output) {
+        const bool png = !o->png.empty(), exr = !o->exr.empty();
+        const bool exr_other = exr && o->colorspace != io::kLinearRec709, needs_lin = png || (exr && !exr_other);
+        writing += (png ? 3.0 : 0.0) + (needs_lin && exr_other ? 3 * f : 0.0) + (exr_other ? 3 * f : 0.0);
+        if (exr) writing += 2.0 * (out_planes / f) * std::min(1.0, 128.0 / std::max(1, height));
+    }
+    peak = std::max(peak, out_pixels * writing);
+    // Results held meanwhile, in every phase. Then what the phases leave out: 2 % for the
+    // allocator's slack, and 16 MB that do not grow with the image (the threads' scratch, the
+    // libraries' buffers: 6–8 MB measured at any size).
+    return 1.02 * pixels * (peak + plan.held_results * planes) + 16e6;
 }
 
 }  // namespace plateau::render

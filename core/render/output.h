@@ -78,11 +78,36 @@ double write_render_outputs(const RenderResult& r, const OutputSettings& o,
 /// place (r.xyz is left empty) when linear Rec.709 is the only colour space written.
 double write_render_outputs(RenderResult&& r, const OutputSettings& o, const std::vector<io::ImageAttribute>& metadata);
 
-/// The memory a render needs at its peak, in bytes: the result (XYZ, the AOV planes, the
-/// spectral channels), the EXR image built from it and the colour-converted copies for EXR and
-/// PNG; `gathered` adds rank 0's receive buffer of a distributed render. Compared with
-/// limits::check_memory before rendering, so an impossible job fails at once.
-double render_memory_bytes(int width, int height, const RenderSettings& settings, size_t spectral_nodes, bool gathered);
+/// What a render's peak memory depends on besides its size and settings.
+struct RenderMemoryPlan {
+    /// render.stereo: "off", or two eye renders joined "side-by-side" (twice as wide) or as an
+    /// "anaglyph".
+    std::string stereo = "off";
+    /// Rank 0 of a distributed render, which receives every other rank's tiles.
+    bool gathered = false;
+    /// Other results of the same size and settings held while this one is made (a study keeps
+    /// its reference render, and the one it compares).
+    int held_results = 0;
+    /// The files written at the end (the PNG's bytes, colour-converted copies); null: none.
+    const OutputSettings* output = nullptr;
+};
+
+/// The memory a render needs beyond what the process holds before it starts, in bytes: the
+/// largest of its phases.
+/// - Rendering: the result's planes (XYZ, the AOV channels computed, the spectral channels),
+///   the anti-aliasing's per-pixel decisions and, when refined samples are pooled, their samples
+///   (counted for a tenth of the pixels refined: the presets refine 4–8 %; a scene that refines
+///   more needs more).
+/// - Stereo: the first eye's planes beside the second eye's render, then both eyes and one
+///   joined plane (combine_stereo releases each pair as it goes).
+/// - Gathering (rank 0): the planes, this rank's tiles packed, and every rank's received.
+/// - Writing: the planes, the PNG's bytes and any colour copy the EXR or the PNG needs.
+/// Then results held meanwhile, 2 % for the allocator's slack and 16 MB that do not grow with
+/// the image (threads' scratch, the libraries' buffers). `plateau render` prints it beside the
+/// memory it used.
+/// Compared with limits::check_memory before rendering, so an impossible job fails at once.
+double render_memory_bytes(int width, int height, const RenderSettings& settings, size_t spectral_nodes,
+                           const RenderMemoryPlan& plan = {});
 
 /// "S0.550,000000nm" — the spectral channel name of Fichet et al. 2021 for λ = 550 nm.
 std::string spectral_channel_name(double lambda_nm);

@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <malloc.h>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -142,10 +143,9 @@ void trace(const FilmScene& scene, Scratch& s, const V3d& o, const V3d& d, std::
     if (spectral_out) stack.add_spectral_radiance(spectral_out);
 }
 
-}  // namespace
-
-RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& scene, const spectral::Scheme& scheme,
-                          const RenderSettings& rs) {
+/// The render itself; render_image hands its scratch memory back afterwards.
+RenderResult render_passes(const CameraSettings& cam_settings, const FilmScene& scene, const spectral::Scheme& scheme,
+                           const RenderSettings& rs) {
     const auto t0 = std::chrono::steady_clock::now();
     PLATEAU_CHECK(scene.tracer && scene.environment && scene.thickness_nm);
     // The AOVs computed, in channel order: those asked for, or every one (skip_unused_aovs off).
@@ -664,6 +664,18 @@ RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& s
         res.timings.terminated_early += s.counters.early;
     }
 
+    return res;
+}
+
+}  // namespace
+
+RenderResult render_image(const CameraSettings& cam_settings, const FilmScene& scene, const spectral::Scheme& scheme,
+                          const RenderSettings& rs) {
+    RenderResult res = render_passes(cam_settings, scene, scheme, rs);
+    // The passes' scratch (the refinement pools, thousands of small blocks) is freed by now, but
+    // the allocator keeps it: hand it back, so that what follows (writing, a second eye, the next
+    // render of a study) does not sit beside it. The next render's pools take fresh pages: a few ms.
+    malloc_trim(0);
     return res;
 }
 

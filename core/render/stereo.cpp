@@ -1,5 +1,10 @@
 #include "render/stereo.h"
 
+#include <malloc.h>
+
+#include <utility>
+#include <vector>
+
 #include "colour/colorimetry.h"
 #include "common/error.h"
 
@@ -29,7 +34,17 @@ CameraSettings eye_camera(const CameraSettings& camera, const StereoSettings& st
     return e;
 }
 
-RenderResult combine_stereo(const RenderResult& left, const RenderResult& right, const std::string& mode) {
+namespace {
+/// Frees a plane's memory now (clear() keeps the capacity), and hands it back to the system: a
+/// plane the allocator placed in its heap (below its mmap threshold, which grows with the
+/// blocks freed) would otherwise stay resident beside the joined planes made next.
+void release(std::vector<float>& v) {
+    std::vector<float>().swap(v);
+    malloc_trim(0);
+}
+}  // namespace
+
+RenderResult combine_stereo(RenderResult&& left, RenderResult&& right, const std::string& mode) {
     PLATEAU_CHECK(left.width == right.width && left.height == right.height);
     PLATEAU_CHECK(left.aovs.size() == right.aovs.size() && left.spectral.size() == right.spectral.size());
     const size_t w = size_t(left.width), h = size_t(left.height), npix = w * h;
@@ -48,13 +63,16 @@ RenderResult combine_stereo(const RenderResult& left, const RenderResult& right,
     if (mode == "side-by-side") {
         out.width = 2 * left.width;
         out.height = left.height;
-        // Rows of `k` values per pixel: left row, then right row.
-        const auto join = [&](const std::vector<float>& a, const std::vector<float>& b, size_t k) {
+        // Rows of `k` values per pixel: left row, then right row. Each pair of eye planes is
+        // released once joined, so the peak is both eyes and one joined plane, not twice both eyes.
+        const auto join = [&](std::vector<float>& a, std::vector<float>& b, size_t k) {
             std::vector<float> v(2 * npix * k);
             for (size_t y = 0; y < h; ++y) {
                 std::copy_n(a.begin() + long(y * w * k), w * k, v.begin() + long(2 * y * w * k));
                 std::copy_n(b.begin() + long(y * w * k), w * k, v.begin() + long((2 * y + 1) * w * k));
             }
+            release(a);
+            release(b);
             return v;
         };
         out.xyz = join(left.xyz, right.xyz, 3);
@@ -67,7 +85,8 @@ RenderResult combine_stereo(const RenderResult& left, const RenderResult& right,
     if (!left.spectral.empty()) throw Error("render.stereo: an anaglyph has no spectral channels (output.spectral)");
     out.width = left.width;
     out.height = left.height;
-    out.aovs = left.aovs;
+    out.aovs = std::move(left.aovs);
+    for (auto& [name, plane] : right.aovs) release(plane);
     out.xyz.resize(3 * npix);
     for (size_t p = 0; p < npix; ++p) {
         const colour::RGB l = colour::XYZ_to_linear_sRGB({left.xyz[3 * p], left.xyz[3 * p + 1], left.xyz[3 * p + 2]});

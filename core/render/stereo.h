@@ -43,6 +43,8 @@ CameraSettings eye_camera(const CameraSettings& camera, const StereoSettings& st
 /// the left half and the right eye's in the right half (width 2W, for parallel viewing and 3D
 /// displays; AOVs and spectral channels likewise); "anaglyph" takes red from the left eye and
 /// green and blue from the right eye in linear Rec.709 (red-cyan glasses; AOVs of the left eye).
-RenderResult combine_stereo(const RenderResult& left, const RenderResult& right, const std::string& mode);
+/// The eyes' planes are consumed: each is released as soon as it has been used, which keeps the
+/// peak at both eyes and one joined plane (render_memory_bytes counts it so).
+RenderResult combine_stereo(RenderResult&& left, RenderResult&& right, const std::string& mode);
 
 }  // namespace plateau::render

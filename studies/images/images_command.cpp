@@ -51,15 +51,28 @@ int run_images(const ImagesOptions& o) {
     if (!(o.heat_max > 0)) throw Error("--heat-max: must be > 0");
     const render::SceneSettings s = render::load_scene_or_preset(o.scene, o.preset, sets);
     const auto schemes = spectral::split_scheme_list(o.schemes, "--schemes");
-    for (const auto& spec : schemes) {  // validate all first; each render must fit in memory
-        render::validate_scene_scheme(s, spec);
-        if (render::is_auto_scheme(spec)) continue;  // chosen from the built scene
-        const auto sch = render::make_scene_scheme(s, spec);
-        limits::check_memory(render::render_memory_bytes(s.camera.width, s.camera.height, s.render, sch->node_count(),
-                                                         mpi::active() && mpi::size() > 1),
-                             "the render of " + spec + " (" + o.size + ")");
-    }
+    for (const auto& spec : schemes) render::validate_scene_scheme(s, spec);  // all of them first
     const auto shortcuts = render::parse_shortcut_list(o.shortcuts, "--shortcuts");
+    {
+        // The study's renders must fit in memory: colour only (render/image_study.h), with the
+        // reference held beside each scheme's render and, when shortcuts are measured, two more
+        // (with and without one); a render is made while the one it replaces is still held. Each
+        // scheme's ΔE map (a float per pixel) is kept for the report, one more is being made, and a
+        // heat map's RGB bytes (3 per pixel).
+        render::RenderSettings study = s.render;
+        study.aovs.clear();
+        study.spectral = false;
+        // Measuring skip_unused_aovs renders every AOV plane without it: counted for every result.
+        if (std::find(shortcuts.begin(), shortcuts.end(), "skip_unused_aovs") != shortcuts.end())
+            study.shortcuts.skip_unused_aovs = false;
+        render::RenderMemoryPlan plan;
+        plan.gathered = mpi::active() && mpi::size() > 1;
+        plan.held_results = shortcuts.empty() ? 2 : 4;
+        const double pixels = double(s.camera.width) * double(s.camera.height);
+        limits::check_memory(render::render_memory_bytes(s.camera.width, s.camera.height, study, 0, plan) +
+                                 pixels * sizeof(float) * double(schemes.size() + 1) + pixels * 3,
+                             "the study's renders (" + o.size + ", " + std::to_string(schemes.size()) + " schemes)");
+    }
     for (auto [p, what] : {std::pair{o.csv, "--csv"}, std::pair{o.json, "--json"}, std::pair{o.png, "--png"}})
         if (!p.empty()) check_output_path(p, what);
     if (!o.heatmaps.empty()) {

@@ -30,6 +30,10 @@ render::RenderResult render_distributed(const render::CameraSettings& camera, co
     const size_t ns = r.spectral_lambda_nm.size();
     // My tiles, in tile order: xyz, AOVs, spectral per pixel; then my two counters.
     std::vector<float> mine;
+    size_t own = 0;  // reserved exactly: growing by doubling would hold up to 1.5 times the tiles
+    for (long t = 0; t < grid.count(); ++t)
+        if (grid.owner(t, mpi::size()) == mpi::rank()) grid.for_each_pixel(t, [&](size_t) { ++own; });
+    mine.reserve(own * (3 + r.aovs.size() + ns));
     for (long t = 0; t < grid.count(); ++t)
         if (grid.owner(t, mpi::size()) == mpi::rank())
             grid.for_each_pixel(t, [&](size_t p) {

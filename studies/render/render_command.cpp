@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <utility>
 #include <variant>
 
 #include "cli/commands.h"
@@ -207,9 +208,15 @@ int run_render(const RenderOptions& o) {
     const bool distributed = mpi::active() && mpi::size() > 1;
     // The render must fit in memory: checked before the build when the scheme is named, after it
     // when render.scheme = auto:TOL chooses from the built scene.
+    double estimated_bytes = 0;  // what the check below allowed for, reported with what was used
     auto check_render_memory = [&](const spectral::Scheme& scheme) {
-        limits::check_memory(render::render_memory_bytes(s.camera.width, s.camera.height, s.render, scheme.node_count(),
-                                                         distributed && mpi::is_root()),
+        render::RenderMemoryPlan plan;
+        plan.stereo = s.stereo.mode;
+        plan.gathered = distributed && mpi::is_root();
+        plan.output = &s.output;
+        estimated_bytes =
+            render::render_memory_bytes(s.camera.width, s.camera.height, s.render, scheme.node_count(), plan);
+        limits::check_memory(estimated_bytes,
                              "the render (" + std::to_string(s.camera.width) + "x" + std::to_string(s.camera.height) +
                                  (s.render.spectral ? ", " + std::to_string(scheme.node_count()) + " spectral channels"
                                                     : std::string()) +
@@ -233,17 +240,18 @@ int run_render(const RenderOptions& o) {
     const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     if (!o.frames_given) {
+        const std::uint64_t resident_before = limits::resident_bytes();
         DistributedStats ds;
         render::RenderResult r;
         if (s.stereo.on()) {
             DistributedStats dr;
-            const auto left = render_distributed(render::eye_camera(s.camera, s.stereo, render::Eye::Left),
-                                                 built.scene(), *scheme, s.render, &ds);
-            const auto right = render_distributed(render::eye_camera(s.camera, s.stereo, render::Eye::Right),
-                                                  built.scene(), *scheme, s.render, &dr);
+            auto left = render_distributed(render::eye_camera(s.camera, s.stereo, render::Eye::Left), built.scene(),
+                                           *scheme, s.render, &ds);
+            auto right = render_distributed(render::eye_camera(s.camera, s.stereo, render::Eye::Right), built.scene(),
+                                            *scheme, s.render, &dr);
             ds.gather_s += dr.gather_s, ds.bytes += dr.bytes, ds.wall_s += dr.wall_s;
             if (!mpi::is_root()) return 0;
-            r = render::combine_stereo(left, right, s.stereo.mode);
+            r = render::combine_stereo(std::move(left), std::move(right), s.stereo.mode);
         } else {
             r = render_distributed(s.camera, built.scene(), *scheme, s.render, &ds);
         }
@@ -262,6 +270,11 @@ int run_render(const RenderOptions& o) {
         std::printf("  time: scene %.3f s, render %.3f s (%.2f Mrays/s, %lld film hits, %.2f per ray), write %.3f s\n",
                     build_s, r.timings.render_s, r.timings.rays / r.timings.render_s * 1e-6, r.timings.film_hits,
                     double(r.timings.film_hits) / double(r.timings.rays), write_s);
+        if (const std::uint64_t peak = limits::peak_resident_bytes(); peak > 0 && resident_before > 0)
+            std::printf("  memory: peak %s resident, %s more than before rendering (estimated %s)\n",
+                        limits::format_bytes(double(peak)).c_str(),
+                        limits::format_bytes(double(peak) - double(std::min(peak, resident_before))).c_str(),
+                        limits::format_bytes(estimated_bytes).c_str());
         if (s.render.adaptive_spp > s.render.samples_per_pixel) {
             const double npix = double(r.width) * r.height;
             const auto& rs = s.render;

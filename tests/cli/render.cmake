@@ -102,3 +102,30 @@ plateau_cli_test(render_drain_forbidden_step EXIT 2
        --set film.thickness.mesh_resolution=12)
 plateau_cli_test(render_drain_negative_time EXIT 2 STDERR "time_s"
   NOT_EXISTS draining-bubble.png ARGS render --preset draining-bubble --size 40x30 --set film.thickness.time_s=-1)
+
+# The memory a render is checked against before it starts (render_memory_bytes) against what
+# it used (the peak resident memory beyond that before rendering, which `plateau render`
+# prints), for each of the estimate's phases: rendering with pooled refinement and AOVs; two
+# eyes joined side by side (both eyes and one joined plane at a time); the widest joined plane
+# (spectral channels); a first pass of several samples (its sums kept per pixel); colour
+# copies for an ACEScg EXR beside the PNG. Not under sanitizers, whose shadow memory and
+# quarantine change what is resident.
+if(NOT PLATEAU_SANITIZE)
+  set(_memory_cases
+    "mono_aovs_pooled|--preset@@120cell@@--size@@1920x1080"
+    "stereo_side_by_side|--preset@@120cell@@--size@@1920x1080@@--set@@render.stereo=side-by-side"
+    "stereo_spectral|--preset@@hypercube@@--size@@1280x720@@--set@@render.stereo=side-by-side@@--set@@output.spectral=true"
+    "two_samples_first|--preset@@hypercube@@--size@@1280x720@@--set@@render.samples_per_pixel=2"
+    "acescg_and_png|--preset@@hypercube@@--size@@1280x720@@--set@@output.colorspace=ACEScg")
+  foreach(_case IN LISTS _memory_cases)
+    string(FIND "${_case}" "|" _bar)
+    string(SUBSTRING "${_case}" 0 ${_bar} _name)
+    math(EXPR _bar "${_bar} + 1")
+    string(SUBSTRING "${_case}" ${_bar} -1 _args)
+    add_test(NAME cli.render_memory_estimate_holds_${_name}
+      COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:plateau>@@render@@--quiet@@${_args}"
+        -DWORKDIR=${PLATEAU_CLI_WORK}/render_memory_${_name} -DMAX_RATIO=1.5
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/memory_check.cmake)
+    set_tests_properties(cli.render_memory_estimate_holds_${_name} PROPERTIES LABELS "cli")
+  endforeach()
+endif()

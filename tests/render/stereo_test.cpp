@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "common/error.h"
 
@@ -100,13 +102,34 @@ TEST(Stereo, SideBySideAndAnaglyphLayouts) {
     r.xyz = {0.9505f, 1.0f, 1.089f, 0, 0, 0};
     l.aovs = {{"hits", {1, 2}}};
     r.aovs = {{"hits", {3, 4}}};
-    const RenderResult sbs = combine_stereo(l, r, "side-by-side");
+    const RenderResult sbs = combine_stereo(RenderResult(l), RenderResult(r), "side-by-side");
     EXPECT_EQ(sbs.width, 4);
     EXPECT_EQ(sbs.aovs[0].second, (std::vector<float>{1, 2, 3, 4}));
     EXPECT_EQ(sbs.xyz[6], r.xyz[0]);
     // Anaglyph: red of the left eye (1), green and blue of the right eye (white: 1, 1) → white.
-    const RenderResult ana = combine_stereo(l, r, "anaglyph");
+    const RenderResult ana = combine_stereo(RenderResult(l), RenderResult(r), "anaglyph");
     EXPECT_EQ(ana.width, 2);
     EXPECT_NEAR(ana.xyz[1], 1.0, 2e-3);
-    EXPECT_THROW(combine_stereo(l, r, "over-under"), Error);
+    EXPECT_THROW(combine_stereo(RenderResult(l), RenderResult(r), "over-under"), Error);
+}
+
+TEST(Stereo, CombiningReleasesTheEyesPlanesAsTheyAreUsed) {
+    // render_memory_bytes counts a side-by-side join as both eyes and one joined plane at a time.
+    for (const std::string mode : {"side-by-side", "anaglyph"}) {
+        RenderResult l, r;
+        l.width = r.width = 2;
+        l.height = r.height = 1;
+        l.xyz = r.xyz = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f};
+        l.aovs = {{"hits", {1, 2}}, {"depth", {3, 4}}};
+        r.aovs = {{"hits", {5, 6}}, {"depth", {7, 8}}};
+        const RenderResult out = combine_stereo(std::move(l), std::move(r), mode);
+        ASSERT_EQ(out.aovs.size(), 2u) << mode;
+        EXPECT_EQ(out.aovs[1].first, "depth") << mode;
+        for (const RenderResult* eye : {&l, &r})
+            for (const auto& [name, plane] : eye->aovs) EXPECT_EQ(plane.capacity(), 0u) << mode << " " << name;
+        if (mode == "side-by-side") {
+            EXPECT_EQ(l.xyz.capacity(), 0u);
+            EXPECT_EQ(r.xyz.capacity(), 0u);
+        }
+    }
 }
