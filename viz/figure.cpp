@@ -18,6 +18,7 @@
 #include <vtkRect.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
@@ -26,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 
 #include "common/error.h"
 #include "display.h"
@@ -70,6 +72,43 @@ std::string tick_label(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", v);
     return buf;
+}
+
+/// Ticks for a log axis over [lo, hi] (lo > 0): the decades when they give at least three,
+/// else 1-2-5, else 1-2-3-5-7, else every 1–9 times a power of ten; at most 12 (every n-th decade
+/// of a wide range).
+std::vector<double> log_ticks(double lo, double hi) {
+    std::vector<double> out;
+    if (!(lo > 0) || !(hi > lo)) return out;
+    const int k0 = int(std::floor(std::log10(lo))), k1 = int(std::ceil(std::log10(hi)));
+    const auto within = [&](std::initializer_list<double> mantissas, int every) {
+        std::vector<double> v;
+        for (int k = k0; k <= k1; ++k)
+            for (double m : mantissas) {
+                const double t = m * std::pow(10.0, k);
+                if (t >= lo * (1 - 1e-9) && t <= hi * (1 + 1e-9) && (m != 1 || (k - k0) % every == 0)) v.push_back(t);
+            }
+        return v;
+    };
+    out = within({1}, 1);
+    if (out.size() > 12) return within({1}, int(out.size() + 11) / 12);
+    for (auto mantissas : {std::initializer_list<double>{1, 2, 5}, {1, 2, 3, 5, 7}, {1, 2, 3, 4, 5, 6, 7, 8, 9}})
+        if (out.size() < 3) out = within(mantissas, 1);
+    return out;
+}
+
+/// Sets a log axis's ticks to log_ticks over [lo, hi] (vtkAxis takes their positions as
+/// log10 of the values when its log scale is active).
+void set_log_ticks(vtkAxis* axis, double lo, double hi) {
+    const std::vector<double> ticks = log_ticks(lo, hi);
+    if (ticks.size() < 2) return;
+    vtkNew<vtkDoubleArray> positions;
+    vtkNew<vtkStringArray> labels;
+    for (double t : ticks) {
+        positions->InsertNextValue(std::log10(t));
+        labels->InsertNextValue(tick_label(t));
+    }
+    axis->SetCustomTickPositions(positions, labels);
 }
 
 /// Draws a StripPanel inside its rectangle with the VTK 2D context.
@@ -225,6 +264,8 @@ void setup_chart(vtkChartXY* chart, const XYPanel& P) {
 
     const double floor_log = 1e-6;
     size_t colour_index = 0;
+    // The data's extent, for the log axes' ticks when no range is given.
+    double x_lo = HUGE_VAL, x_hi = -HUGE_VAL, y_lo = HUGE_VAL, y_hi = -HUGE_VAL;
     for (const auto& s : P.series) {
         vtkNew<vtkTable> table;
         vtkNew<vtkDoubleArray> xs, ys;
@@ -237,6 +278,7 @@ void setup_chart(vtkChartXY* chart, const XYPanel& P) {
             if (P.log_y) yv = std::max(yv, floor_log);
             xs->InsertNextValue(xv);
             ys->InsertNextValue(yv);
+            x_lo = std::min(x_lo, xv), x_hi = std::max(x_hi, xv), y_lo = std::min(y_lo, yv), y_hi = std::max(y_hi, yv);
         }
         table->AddColumn(xs);
         table->AddColumn(ys);
@@ -271,6 +313,10 @@ void setup_chart(vtkChartXY* chart, const XYPanel& P) {
         ay->SetBehavior(vtkAxis::FIXED);
         ay->SetRange(P.y_range->first, P.y_range->second);
     }
+    // vtkAxis labels a log axis at 10^(multiples of its own step): 0.42, 0.47, 0.52 … over less
+    // than a decade. Round values instead.
+    if (P.log_x) set_log_ticks(ax, P.x_range ? P.x_range->first : x_lo, P.x_range ? P.x_range->second : x_hi);
+    if (P.log_y) set_log_ticks(ay, P.y_range ? P.y_range->first : y_lo, P.y_range ? P.y_range->second : y_hi);
 }
 
 }  // namespace

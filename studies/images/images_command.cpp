@@ -178,6 +178,15 @@ int run_images(const ImagesOptions& o) {
     ref.width = 14;
     ref.colour = std::array<double, 3>{0, 0, 0};
     pareto.series.push_back(ref);
+    // Ranges with room around the markers (14 px wide), which the axes would otherwise cut in half.
+    double p99_max = 1e-4, t_min = st.reference.median_time_s, t_max = t_min;
+    for (const auto& e : st.entries) {
+        p99_max = std::max(p99_max, e.dE00.p99);
+        t_min = std::min(t_min, e.median_time_s);
+        t_max = std::max(t_max, e.median_time_s);
+    }
+    pareto.x_range = std::pair{0.5e-4, 2 * p99_max};
+    pareto.y_range = std::pair{t_min / 1.25, t_max * 1.25};
     pareto.notes = {"full (1 nm, 401 nodes) is drawn at dE00 = 1e-4: it is the reference",
                     "times: median of " + std::to_string(o.repeats) + " renders on this machine"};
     if (!o.csv.empty()) io::write_text_file(o.csv, csv);
