@@ -47,6 +47,11 @@ plateau_view_check(view_check_open_film view_screenshot_open_film screenshot v.p
 plateau_cli_test(view_up_z_file EXIT 0 STDOUT "catenoid.dmp: 0 bubbles, 1 films.*wrote v.png"
   EXISTS v.png ARGS view ${_ev}/catenoid.dmp --up z --screenshot v.png --size 900x520)
 plateau_view_producer(view_up_z_file)
+# --up turns the file: the angles of incidence from the camera, and so every scheme's per-vertex
+# error, differ from the y-up view of the same file (an ignored --up would print the same line).
+plateau_cli_shell_test(view_up_z_turns_the_file EXIT 0 STDOUT "^turned\n$"
+  SCRIPT "@PLATEAU@ view ${_ev}/catenoid.dmp --up z --screenshot z.png --size 600x350 | grep 'dE00 per vertex' > z.txt && @PLATEAU@ view ${_ev}/catenoid.dmp --up y --screenshot y.png --size 600x350 | grep 'dE00 per vertex' > y.txt && test -s y.txt && ! cmp -s y.txt z.txt && echo turned")
+set_tests_properties(cli.view_up_z_turns_the_file PROPERTIES LABELS "cli;view")
 plateau_cli_test(view_up_named_cluster EXIT 2 STDERR "--up: 'z': applies only to a cluster file" NOT_EXISTS v.png
   ARGS view hypercube --up z --screenshot v.png)
 plateau_cli_test(view_up_bad_axis EXIT 2 STDERR "--up: 'w': expected x, y or z" NOT_EXISTS v.png
