@@ -662,6 +662,7 @@ RenderResult render_passes(const CameraSettings& cam_settings, const FilmScene& 
         res.timings.rays += s.counters.rays;
         res.timings.film_hits += s.counters.hits;
         res.timings.terminated_early += s.counters.early;
+        res.timings.halo_rays += s.uncounted.rays;
     }
 
     return res;

@@ -148,6 +148,9 @@ struct RenderTimings {
     long long rays = 0, film_hits = 0, terminated_early = 0;
     long long refined_pixels = 0;  ///< pixels that took the adaptive second pass
     long long refined_to_max = 0;  ///< of those, the pixels that went on to adaptive_spp samples
+    /// Rays traced again for another rank's pixels (tile_ranks > 1): the first pass and the
+    /// refinement of its refined pixels near this rank's tiles, which pooling reads. Not in `rays`.
+    long long halo_rays = 0;
 };
 
 struct RenderResult {

@@ -60,6 +60,8 @@ RenderResult combine_stereo(RenderResult&& left, RenderResult&& right, const std
     out.timings.film_hits += right.timings.film_hits;
     out.timings.terminated_early += right.timings.terminated_early;
     out.timings.refined_pixels += right.timings.refined_pixels;
+    out.timings.refined_to_max += right.timings.refined_to_max;
+    out.timings.halo_rays += right.timings.halo_rays;
     if (mode == "side-by-side") {
         out.width = 2 * left.width;
         out.height = left.height;

@@ -1,6 +1,7 @@
 #include "render/distributed.h"
 
 #include <cstdlib>
+#include <iterator>
 
 #include "cli/mpi_session.h"
 #include "common/error.h"
@@ -42,8 +43,15 @@ render::RenderResult render_distributed(const render::CameraSettings& camera, co
                 for (size_t k = 0; k < ns; ++k) mine.push_back(r.spectral[p * ns + k]);
             });
     const std::vector<float> all = mpi::gather_floats(mine);
-    // The counters travel as integers (a float is exact only to 2^24 hits).
-    const std::vector<std::int64_t> counts = mpi::gather_int64s({r.timings.film_hits, r.timings.terminated_early});
+    // The counters travel as integers (a float is exact only to 2^24 hits). Each rank counts the
+    // rays and refined pixels of its own tiles (the halo pixels re-traced for pooling apart).
+    render::RenderTimings& tally = r.timings;
+    long long* const counters[] = {&tally.film_hits,      &tally.terminated_early, &tally.rays,
+                                   &tally.refined_pixels, &tally.refined_to_max,   &tally.halo_rays};
+    constexpr size_t kCounters = std::size(counters);
+    std::vector<std::int64_t> mine_counted;
+    for (const long long* c : counters) mine_counted.push_back(*c);
+    const std::vector<std::int64_t> counts = mpi::gather_int64s(mine_counted);
     if (mpi::is_root()) {
         size_t i = 0;
         for (int k = 0; k < mpi::size(); ++k)
@@ -54,13 +62,14 @@ render::RenderResult render_distributed(const render::CameraSettings& camera, co
                         for (auto& a : r.aovs) a.second[p] = all[i++];
                         for (size_t s = 0; s < ns; ++s) r.spectral[p * ns + s] = all[i++];
                     });
-        PLATEAU_CHECK(i == all.size() && counts.size() == 2 * size_t(mpi::size()));
-        r.timings.film_hits = r.timings.terminated_early = 0;
-        for (size_t k = 0; k < counts.size(); k += 2)
-            r.timings.film_hits += counts[k], r.timings.terminated_early += counts[k + 1];
+        PLATEAU_CHECK(i == all.size() && counts.size() == kCounters * size_t(mpi::size()));
+        for (size_t c = 0; c < kCounters; ++c) {
+            *counters[c] = 0;
+            for (size_t k = c; k < counts.size(); k += kCounters) *counters[c] += counts[k];
+        }
     }
     const double t2 = mpi::wtime();
-    r.timings.render_s = t2 - t0;
+    tally.render_s = t2 - t0;
     if (stats) *stats = {t2 - t0, t2 - t1, double(all.size() - mine.size()) * sizeof(float)};
     return r;
 }

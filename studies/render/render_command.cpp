@@ -298,8 +298,11 @@ int run_render(const RenderOptions& o) {
             std::printf("  drainage: %s; mesh %zu vertices, solve %.3f s (in the scene time)\n",
                         drainage_summary(built).c_str(), built.drainage->mesh().vertex_count(), built.drainage_solve_s);
         if (mpi::active() && mpi::size() > 1)
-            std::printf("  MPI: %d ranks, tiles split round-robin; gather %.3f s, %.1f MB from the other ranks\n",
-                        mpi::size(), ds.gather_s, ds.bytes / 1e6);
+            std::printf(
+                "  MPI: %d ranks, tiles split round-robin; gather %.3f s, %.1f MB from the other ranks; %lld rays "
+                "(%.1f%% more) traced again for other ranks' refined pixels near tile borders\n",
+                mpi::size(), ds.gather_s, ds.bytes / 1e6, r.timings.halo_rays,
+                100.0 * double(r.timings.halo_rays) / double(std::max(1LL, r.timings.rays)));
         if (!s.output.exr.empty())
             std::printf("  wrote EXR %s (%s)\n", s.output.exr.c_str(), s.output.colorspace.c_str());
         if (!s.output.png.empty())
