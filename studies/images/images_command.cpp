@@ -71,7 +71,7 @@ int run_images(const ImagesOptions& o) {
         const double pixels = double(s.camera.width) * double(s.camera.height);
         limits::check_memory(render::render_memory_bytes(s.camera.width, s.camera.height, study, 0, plan) +
                                  pixels * sizeof(float) * double(schemes.size() + 1) + pixels * 3,
-                             "the study's renders (" + o.size + ", " + std::to_string(schemes.size()) + " schemes)");
+                             "the study (" + o.size + ", " + std::to_string(schemes.size()) + " schemes)");
     }
     for (auto [p, what] : {std::pair{o.csv, "--csv"}, std::pair{o.json, "--json"}, std::pair{o.png, "--png"}})
         if (!p.empty()) check_output_path(p, what);
@@ -256,6 +256,23 @@ int run_aa(const AaOptions& o) {
     s.render.progress = false;
     s.render.aovs.clear();
     s.render.spectral = false;
+    {
+        // Each configuration's render is made while the reference is held, then compared on the
+        // display: both images' linear Rec.709 copies and the ΔE00 map (3 + 3 + 1 floats a pixel).
+        double most = 0;
+        const auto settings_of = [&](int spp, int adaptive, int step) {
+            render::RenderSettings rs = s.render;
+            rs.samples_per_pixel = spp, rs.adaptive_spp = adaptive, rs.adaptive_step = step;
+            return rs;
+        };
+        render::RenderMemoryPlan plan;
+        plan.held_results = 1;
+        for (const auto& c : configs)
+            most = std::max(most, render::render_memory_bytes(
+                                      width, height, settings_of(c.spp, c.adaptive_spp, c.adaptive_step), 0, plan));
+        most = std::max(most, render::render_memory_bytes(width, height, settings_of(o.reference_spp, 0, 0), 0));
+        limits::check_memory(most + double(width) * double(height) * 7 * sizeof(float), "the study (" + o.size + ")");
+    }
     const render::BuiltScene b = render::build_scene(s);
     std::string why;
     const auto scheme = render::make_scene_scheme(s, b, s.scheme, &why);
