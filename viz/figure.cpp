@@ -233,9 +233,10 @@ public:
 };
 vtkStandardNewMacro(TextItem);
 
-void setup_chart(vtkChartXY* chart, const XYPanel& P) {
+void setup_chart(vtkChartXY* chart, const XYPanel& P, double font_scale) {
+    const auto px = [&](int size) { return std::max(7, int(std::lround(size * font_scale))); };
     chart->SetTitle(P.title);
-    chart->GetTitleProperties()->SetFontSize(18);
+    chart->GetTitleProperties()->SetFontSize(px(18));
     chart->GetTitleProperties()->SetBold(true);
     chart->SetShowLegend(P.legend && !P.series.empty());
     if (P.legend) {
@@ -249,15 +250,15 @@ void setup_chart(vtkChartXY* chart, const XYPanel& P) {
             chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
             chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
         }
-        chart->GetLegend()->GetLabelProperties()->SetFontSize(14);
+        chart->GetLegend()->GetLabelProperties()->SetFontSize(px(14));
     }
     vtkAxis* ax = chart->GetAxis(vtkAxis::BOTTOM);
     vtkAxis* ay = chart->GetAxis(vtkAxis::LEFT);
     ax->SetTitle(P.x_label);
     ay->SetTitle(P.y_label);
     for (vtkAxis* a : {ax, ay}) {
-        a->GetTitleProperties()->SetFontSize(15);
-        a->GetLabelProperties()->SetFontSize(13);
+        a->GetTitleProperties()->SetFontSize(px(15));
+        a->GetLabelProperties()->SetFontSize(px(13));
     }
     ax->SetLogScale(P.log_x);
     ay->SetLogScale(P.log_y);
@@ -366,16 +367,17 @@ void add_figure_to_scene(vtkContextScene* scene, const Figure& fig, std::vector<
             vtkNew<vtkChartXY> chart;
             chart->SetAutoSize(false);
             chart->SetSize(vtkRectf(rect.GetX() + 10, rect.GetY() + 5, rect.GetWidth() - 30, rect.GetHeight() - 10));
-            setup_chart(chart, xp);
+            setup_chart(chart, xp, fig.font_scale);
             scene->AddItem(chart);
             keep.emplace_back(chart);
             if (!xp.notes.empty()) {
                 vtkNew<TextItem> notes;
                 notes->lines = xp.notes;
                 notes->right = xp.notes_top_right;
-                notes->x = xp.notes_top_right ? rect.GetX() + rect.GetWidth() - 50 : rect.GetX() + 110;
-                notes->y = rect.GetY() + rect.GetHeight() - 40;
-                notes->size = 13;
+                const auto sc = static_cast<float>(fig.font_scale);
+                notes->x = xp.notes_top_right ? rect.GetX() + rect.GetWidth() - 50 * sc : rect.GetX() + 110 * sc;
+                notes->y = rect.GetY() + rect.GetHeight() - 40 * sc;
+                notes->size = std::max(7, int(std::lround(13 * fig.font_scale)));
                 scene->AddItem(notes);
                 keep.emplace_back(notes);
             }

@@ -75,6 +75,8 @@ struct Figure {
     int width = 1400, height = 900;
     std::vector<Panel> panels;
     std::vector<double> weights;
+    /// Text sizes of the charts (XYPanel) are in pixels at 1: a small figure scales them down.
+    double font_scale = 1;
 };
 
 /// An RGB image, rows top to bottom.

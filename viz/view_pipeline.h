@@ -66,6 +66,8 @@ struct ViewPipeline {
     int font(int px) const;
 
     double font_scale = 1;
+    /// The charts' text scale: as font_scale, but down to half size (their text is denser).
+    double chart_font_scale = 1;
     vtkNew<vtkRenderWindow> window;
     std::array<vtkNew<vtkRenderer>, kViewPanelCount> ren;
     vtkNew<vtkCamera> camera;

@@ -255,6 +255,7 @@ void Viewer::update_chart() {
     const auto& schemes = m_colouring.schemes();
     Figure fig;
     std::tie(fig.width, fig.height) = m_pipe.chart_size();
+    fig.font_scale = m_pipe.chart_font_scale;
 
     const auto& thick = f.mesh->thickness_nm;
     const size_t n = thick.size();
