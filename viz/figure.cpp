@@ -233,8 +233,11 @@ public:
 };
 vtkStandardNewMacro(TextItem);
 
+/// A chart's text size of `size` pixels at scale 1, scaled (at least 7 pixels).
+int scaled_font(int size, double scale) { return std::max(7, int(std::lround(size * scale))); }
+
 void setup_chart(vtkChartXY* chart, const XYPanel& P, double font_scale) {
-    const auto px = [&](int size) { return std::max(7, int(std::lround(size * font_scale))); };
+    const auto px = [&](int size) { return scaled_font(size, font_scale); };
     chart->SetTitle(P.title);
     chart->GetTitleProperties()->SetFontSize(px(18));
     chart->GetTitleProperties()->SetBold(true);
@@ -377,7 +380,7 @@ void add_figure_to_scene(vtkContextScene* scene, const Figure& fig, std::vector<
                 const auto sc = static_cast<float>(fig.font_scale);
                 notes->x = xp.notes_top_right ? rect.GetX() + rect.GetWidth() - 50 * sc : rect.GetX() + 110 * sc;
                 notes->y = rect.GetY() + rect.GetHeight() - 40 * sc;
-                notes->size = std::max(7, int(std::lround(13 * fig.font_scale)));
+                notes->size = scaled_font(13, fig.font_scale);
                 scene->AddItem(notes);
                 keep.emplace_back(notes);
             }

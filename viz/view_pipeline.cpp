@@ -104,8 +104,9 @@ void style_bar(vtkScalarBarActor* bar, vtkLookupTable* lut, const char* title, d
 
 void ViewPipeline::build(int width, int height, bool offscreen) {
     // Text sizes are in pixels: scale them with the window (1200 x 700 = 1).
-    font_scale = std::clamp(std::min(width / 1200.0, height / 700.0), 0.75, 2.0);
-    chart_font_scale = std::clamp(std::min(width / 1200.0, height / 700.0), 0.5, 2.0);
+    const double scale = std::min(width / 1200.0, height / 700.0);
+    font_scale = std::clamp(scale, 0.75, 2.0);
+    chart_font_scale = std::clamp(scale, 0.5, 2.0);
     window->SetSize(width, height);
     window->SetOffScreenRendering(offscreen ? 1 : 0);
     window->SetMultiSamples(0);

@@ -12,7 +12,6 @@
 #include "common/error.h"
 #include "io/atomic_file.h"
 #include "io/ocio.h"
-#include "render/aov.h"
 
 namespace plateau::render {
 
@@ -254,10 +253,7 @@ double render_memory_bytes(int width, int height, const RenderSettings& rs, size
     // The planes of one result, per pixel: XYZ, the AOV channels the renderer computes (those
     // asked for, or all of them without skip_unused_aovs) and the spectral channels.
     double aov_channels = 0;
-    for (Aov a : all_aovs())
-        if (!rs.shortcuts.skip_unused_aovs ||
-            std::find(rs.aovs.begin(), rs.aovs.end(), evaluate_aov(a, {}).name) != rs.aovs.end())
-            aov_channels += double(aov_channel_names(a).size());
+    for (Aov a : computed_aovs(rs)) aov_channels += double(aov_channel_names(a).size());
     const double nodes = rs.spectral ? double(spectral_nodes) : 0.0;
     const double planes = f * (3 + aov_channels + nodes);
     // While rendering: the first pass's display Lab (3 floats) per pixel and, when the first pass

@@ -143,19 +143,27 @@ void trace(const FilmScene& scene, Scratch& s, const V3d& o, const V3d& d, std::
     if (spectral_out) stack.add_spectral_radiance(spectral_out);
 }
 
+}  // namespace
+
+std::vector<Aov> computed_aovs(const RenderSettings& rs) {
+    std::vector<Aov> aovs;
+    for (Aov a : all_aovs())
+        if (!rs.shortcuts.skip_unused_aovs ||
+            std::find(rs.aovs.begin(), rs.aovs.end(), evaluate_aov(a, {}).name) != rs.aovs.end())
+            aovs.push_back(a);
+    return aovs;
+}
+
+namespace {
+
 /// The render itself; render_image hands its scratch memory back afterwards.
 RenderResult render_passes(const CameraSettings& cam_settings, const FilmScene& scene, const spectral::Scheme& scheme,
                            const RenderSettings& rs) {
     const auto t0 = std::chrono::steady_clock::now();
     PLATEAU_CHECK(scene.tracer && scene.environment && scene.thickness_nm);
-    // The AOVs computed, in channel order: those asked for, or every one (skip_unused_aovs off).
-    std::vector<Aov> aovs;
     for (const auto& a : rs.aovs)
         if (!find_aov(a)) throw Error("output.aovs: unknown AOV '" + a + "' (known: " + aov_name_list() + ")");
-    for (Aov a : all_aovs())
-        if (!rs.shortcuts.skip_unused_aovs ||
-            std::find(rs.aovs.begin(), rs.aovs.end(), evaluate_aov(a, {}).name) != rs.aovs.end())
-            aovs.push_back(a);
+    const std::vector<Aov> aovs = computed_aovs(rs);
     if (rs.samples_per_pixel < 1) throw Error("render.spp must be >= 1");
     if (rs.adaptive_spp < 0) throw Error("render.adaptive_spp must be >= 0");
     const PinholeCamera camera(cam_settings);

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "render/aov.h"
 #include "render/camera.h"
 #include "render/environment.h"
 #include "render/pixel_samples.h"
@@ -151,6 +152,10 @@ struct RenderTimings {
     /// Rays traced again for another rank's pixels (tile_ranks > 1): the first pass and the
     /// refinement of its refined pixels near this rank's tiles, which pooling reads. Not in `rays`.
     long long halo_rays = 0;
+    /// The counts above, for code that adds up renders (stereo eyes, MPI ranks) counter by counter.
+    static constexpr long long RenderTimings::*kCounts[] = {
+        &RenderTimings::rays,           &RenderTimings::film_hits,      &RenderTimings::terminated_early,
+        &RenderTimings::refined_pixels, &RenderTimings::refined_to_max, &RenderTimings::halo_rays};
 };
 
 struct RenderResult {
@@ -164,6 +169,10 @@ struct RenderResult {
     std::string scheme, environment;
     size_t nodes = 0;
 };
+
+/// The AOVs a render computes, in channel order: those asked for, or every one without
+/// skip_unused_aovs (names are not checked here: render_image refuses unknown ones).
+std::vector<Aov> computed_aovs(const RenderSettings& settings);
 
 RenderResult render_image(const CameraSettings& camera, const FilmScene& scene, const spectral::Scheme& scheme,
                           const RenderSettings& settings);

@@ -56,12 +56,7 @@ RenderResult combine_stereo(RenderResult&& left, RenderResult&& right, const std
     out.timings = left.timings;
     out.timings.setup_s += right.timings.setup_s;
     out.timings.render_s += right.timings.render_s;
-    out.timings.rays += right.timings.rays;
-    out.timings.film_hits += right.timings.film_hits;
-    out.timings.terminated_early += right.timings.terminated_early;
-    out.timings.refined_pixels += right.timings.refined_pixels;
-    out.timings.refined_to_max += right.timings.refined_to_max;
-    out.timings.halo_rays += right.timings.halo_rays;
+    for (auto count : RenderTimings::kCounts) out.timings.*count += right.timings.*count;
     if (mode == "side-by-side") {
         out.width = 2 * left.width;
         out.height = left.height;

@@ -256,15 +256,16 @@ int run_aa(const AaOptions& o) {
     s.render.progress = false;
     s.render.aovs.clear();
     s.render.spectral = false;
+    // The render settings of a configuration (the reference: spp samples, no refinement).
+    const auto settings_of = [&](int spp, int adaptive, int step) {
+        render::RenderSettings rs = s.render;
+        rs.samples_per_pixel = spp, rs.adaptive_spp = adaptive, rs.adaptive_step = step;
+        return rs;
+    };
     {
         // Each configuration's render is made while the reference is held, then compared on the
         // display: both images' linear Rec.709 copies and the ΔE00 map (3 + 3 + 1 floats a pixel).
         double most = 0;
-        const auto settings_of = [&](int spp, int adaptive, int step) {
-            render::RenderSettings rs = s.render;
-            rs.samples_per_pixel = spp, rs.adaptive_spp = adaptive, rs.adaptive_step = step;
-            return rs;
-        };
         render::RenderMemoryPlan plan;
         plan.held_results = 1;
         for (const auto& c : configs)
@@ -279,10 +280,7 @@ int run_aa(const AaOptions& o) {
     // Every tile_fraction-th block of tiles (render/renderer.h: the blocks of one rank out of K), spread
     // over the whole image at its full resolution, so a many-sample reference stays affordable.
     const auto render = [&](int spp, int adaptive, int step) {
-        render::RenderSettings rs = s.render;
-        rs.samples_per_pixel = spp;
-        rs.adaptive_spp = adaptive;
-        rs.adaptive_step = step;
+        render::RenderSettings rs = settings_of(spp, adaptive, step);
         rs.tile_rank = 0;
         rs.tile_ranks = o.tile_fraction;
         return render::render_image(s.camera, b.scene(), *scheme, rs);

@@ -29,7 +29,7 @@ render::RenderResult render_distributed(const render::CameraSettings& camera, co
 
     const render::TileGrid grid(r.width, r.height);
     const size_t ns = r.spectral_lambda_nm.size();
-    // My tiles, in tile order: xyz, AOVs, spectral per pixel; then my two counters.
+    // My tiles, in tile order: xyz, AOVs, spectral per pixel; then my counters.
     std::vector<float> mine;
     size_t own = 0;  // reserved exactly: growing by doubling would hold up to 1.5 times the tiles
     for (long t = 0; t < grid.count(); ++t)
@@ -46,12 +46,8 @@ render::RenderResult render_distributed(const render::CameraSettings& camera, co
     // The counters travel as integers (a float is exact only to 2^24 hits). Each rank counts the
     // rays and refined pixels of its own tiles (the halo pixels re-traced for pooling apart).
     render::RenderTimings& tally = r.timings;
-    long long* const counters[] = {&tally.film_hits,      &tally.terminated_early, &tally.rays,
-                                   &tally.refined_pixels, &tally.refined_to_max,   &tally.halo_rays};
-    constexpr size_t kCounters = std::size(counters);
-    std::vector<std::int64_t> mine_counted;
-    for (const long long* c : counters) mine_counted.push_back(*c);
-    const std::vector<std::int64_t> counts = mpi::gather_int64s(mine_counted);
+    constexpr auto& kCounts = render::RenderTimings::kCounts;
+    const std::vector<std::int64_t> counts = mpi::gather_int64s(pack_counters(r));
     if (mpi::is_root()) {
         size_t i = 0;
         for (int k = 0; k < mpi::size(); ++k)
@@ -62,10 +58,11 @@ render::RenderResult render_distributed(const render::CameraSettings& camera, co
                         for (auto& a : r.aovs) a.second[p] = all[i++];
                         for (size_t s = 0; s < ns; ++s) r.spectral[p * ns + s] = all[i++];
                     });
-        PLATEAU_CHECK(i == all.size() && counts.size() == kCounters * size_t(mpi::size()));
-        for (size_t c = 0; c < kCounters; ++c) {
-            *counters[c] = 0;
-            for (size_t k = c; k < counts.size(); k += kCounters) *counters[c] += counts[k];
+        const size_t n = std::size(kCounts);
+        PLATEAU_CHECK(i == all.size() && counts.size() == n * size_t(mpi::size()));
+        for (size_t c = 0; c < n; ++c) {
+            tally.*kCounts[c] = 0;
+            for (size_t k = c; k < counts.size(); k += n) tally.*kCounts[c] += counts[k];
         }
     }
     const double t2 = mpi::wtime();
@@ -83,7 +80,9 @@ std::vector<float> pack_render(const render::RenderResult& r) {
 }
 
 std::vector<std::int64_t> pack_counters(const render::RenderResult& r) {
-    return {r.timings.film_hits, r.timings.terminated_early, r.timings.rays};
+    std::vector<std::int64_t> out;
+    for (auto count : render::RenderTimings::kCounts) out.push_back(r.timings.*count);
+    return out;
 }
 
 render::RenderResult unpack_render(const std::vector<float>& d, const std::vector<std::int64_t>& counters,
@@ -95,10 +94,9 @@ render::RenderResult unpack_render(const std::vector<float>& d, const std::vecto
         for (auto& v : a.second) v = d[i++];
     for (auto& v : r.spectral) v = d[i++];
     r.timings.render_s = d[i++];
-    PLATEAU_CHECK(i == d.size() && counters.size() == 3);
-    r.timings.film_hits = counters[0];
-    r.timings.terminated_early = counters[1];
-    r.timings.rays = counters[2];
+    constexpr auto& kCounts = render::RenderTimings::kCounts;
+    PLATEAU_CHECK(i == d.size() && counters.size() == std::size(kCounts));
+    for (size_t c = 0; c < counters.size(); ++c) r.timings.*kCounts[c] = counters[c];
     return r;
 }
 

@@ -22,8 +22,8 @@ render::RenderResult render_distributed(const render::CameraSettings& camera, co
                                         const spectral::Scheme& scheme, render::RenderSettings settings,
                                         DistributedStats* stats = nullptr);
 
-/// Packs a finished frame into one float buffer and its counters (hits, early terminations,
-/// rays) into integers, for sending to rank 0, and back.
+/// Packs a finished frame into one float buffer and its counters (RenderTimings::kCounts) into
+/// integers, for sending to rank 0, and back.
 std::vector<float> pack_render(const render::RenderResult& r);
 std::vector<std::int64_t> pack_counters(const render::RenderResult& r);
 render::RenderResult unpack_render(const std::vector<float>& data, const std::vector<std::int64_t>& counters,
