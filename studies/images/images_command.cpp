@@ -51,7 +51,6 @@ int run_images(const ImagesOptions& o) {
     if (!(o.heat_max > 0)) throw Error("--heat-max: must be > 0");
     const render::SceneSettings s = render::load_scene_or_preset(o.scene, o.preset, sets);
     const auto schemes = spectral::split_scheme_list(o.schemes, "--schemes");
-    for (const auto& spec : schemes) render::validate_scene_scheme(s, spec);  // all of them first
     const auto shortcuts = render::parse_shortcut_list(o.shortcuts, "--shortcuts");
     {
         // The study's renders must fit in memory: colour only (render/image_study.h), with the
@@ -73,6 +72,9 @@ int run_images(const ImagesOptions& o) {
                                  pixels * sizeof(float) * double(schemes.size() + 1) + pixels * 3,
                              "the study (" + o.size + ", " + std::to_string(schemes.size()) + " schemes)");
     }
+    // All the schemes are checked before any render (a table-building scheme builds its table here,
+    // after the memory check, so a study that cannot fit says so at once).
+    for (const auto& spec : schemes) render::validate_scene_scheme(s, spec);
     for (auto [p, what] : {std::pair{o.csv, "--csv"}, std::pair{o.json, "--json"}, std::pair{o.png, "--png"}})
         if (!p.empty()) check_output_path(p, what);
     if (!o.heatmaps.empty()) {
