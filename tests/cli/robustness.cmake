@@ -54,8 +54,8 @@ plateau_cli_test(robust_render_out_of_memory_huge EXIT 2 STDERR "needs [0-9.]+ G
   ARGS render --preset 5cell --size 8192x8192 --set output.spectral=true --set render.scheme=full
        --set "output.aovs=[\"normal\"]")
 # The studies check their renders' memory too, before building anything (with the address space
-# limited to 400 MB; not under sanitizers, whose shadow memory needs terabytes of it) — not even a
-# scheme's table, which PLATEAU_CACHE_DIR would receive once built.
+# limited to 400 MB; not under sanitizers, whose shadow memory needs terabytes of it) — not even the
+# table of a scheme `study images` compares, which PLATEAU_CACHE_DIR would receive once built.
 if(NOT PLATEAU_SANITIZE)
   plateau_cli_shell_test(robust_study_aa_out_of_memory EXIT 2
     STDERR "^plateau study aa: error: the study \\(8000x8000\\) needs [0-9.]+ GB of memory, but only [0-9]+ MB are available\n$"
